@@ -1,0 +1,166 @@
+"""`sipp-pomdp report` on synthetic run directories whose metrics are known."""
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from sipp_pomdp import report
+
+
+def main(argv):
+    """Run `sipp-pomdp report ...` through the command's own parser (as cli.py does)."""
+    import argparse
+
+    assert argv[0] == "report"
+    parser = argparse.ArgumentParser(prog="sipp-pomdp report")
+    report.add_arguments(parser)
+    return report.run(parser.parse_args(argv[1:]))
+
+
+def make_run(root: Path, name: str, task: str, agent: str, seed: int, steps, values,
+             kind: str = "arena", episodes=None) -> Path:
+    """A run directory as train writes it: config.yaml + metrics.csv."""
+    run = root / name
+    run.mkdir(parents=True)
+    config = {"env": {"kind": kind, "name": task}, "agent": {"name": agent}, "seed": seed,
+              "total_steps": int(steps[-1]), "num_envs": 8}
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+    metric = "success_rate" if kind == "arena" else "episode_return"
+    with open(run / "metrics.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["live_steps", "episodes", "success_rate", "episode_return", "sps", "policy_loss"])
+        for i, (s, v) in enumerate(zip(steps, values)):
+            n = 1 if episodes is None else episodes[i]
+            success = "" if kind == "atari" else v
+            ret = v if metric == "episode_return" else v
+            w.writerow([s, n, success, ret, 500.0, 0.01])
+    return run
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_report_tables_hold_known_means_and_spreads(tmp_path):
+    steps = np.arange(1, 11) * 1000
+    # Each seed's success rate ramps up and then holds a known plateau for the last rows;
+    # the last 10% of 10,000 live steps covers the rows at 9,000 and 10,000.
+    plateaus = {"sipp": [0.6, 0.8, 1.0], "ppo": [0.2, 0.2, 0.5]}
+    for agent, finals in plateaus.items():
+        for seed, final in enumerate(finals):
+            values = list(np.linspace(0, final, 8)) + [final, final]
+            make_run(tmp_path / "runs", f"goal_{agent}_{seed}", "goal", agent, seed, steps, values)
+    make_run(tmp_path / "runs", "tunnel_sipp_0", "goal_tunnel", "sipp", 0, steps, [0.5] * 10)
+
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+
+    for name in ("curves.png", "curves.svg", "final.md", "final.csv", "runs.csv"):
+        assert (out / name).stat().st_size > 0, name
+    assert (out / "curves.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "<svg" in (out / "curves.svg").read_text()[:2000]
+
+    rows = {(r["task"], r["agent"]): r for r in read_csv(out / "final.csv")}
+    assert set(rows) == {("goal", "sipp"), ("goal", "ppo"), ("goal_tunnel", "sipp")}
+    for agent, finals in plateaus.items():
+        row = rows[("goal", agent)]
+        assert int(row["seeds"]) == 3
+        assert float(row["mean"]) == pytest.approx(np.mean(finals))
+        assert float(row["std"]) == pytest.approx(np.std(finals, ddof=1))
+        # IQM of three values is their mean (trim 25% of 3 cuts none); the CI brackets it.
+        assert float(row["iqm"]) == pytest.approx(np.mean(finals))
+        assert float(row["iqm_ci_low"]) <= float(row["iqm"]) <= float(row["iqm_ci_high"])
+        assert float(row["iqm_ci_low"]) >= min(finals) and float(row["iqm_ci_high"]) <= max(finals)
+        assert row["live_steps_per_run"] == "10000;10000;10000"
+    one_seed = rows[("goal_tunnel", "sipp")]
+    assert int(one_seed["seeds"]) == 1 and float(one_seed["mean"]) == pytest.approx(0.5)
+    assert one_seed["std"] == "" and one_seed["iqm"] == ""  # no spread, no IQM from one seed
+
+    md = (out / "final.md").read_text()
+    assert "| goal | sipp | success_rate | 3 | 10k, 10k, 10k | 0.800 | 0.200 | 0.800 [" in md
+    assert "| goal_tunnel | sipp | success_rate | 1 | 10k | 0.500 | – | – |" in md
+    # Paper order of tasks: goal before goal_tunnel.
+    assert md.index("| goal |") < md.index("| goal_tunnel |")
+
+
+def test_final_value_is_weighted_by_episodes(tmp_path):
+    run_dir = make_run(tmp_path, "r", "goal", "sipp", 0, [100, 900, 1000], [0.0, 0.0, 1.0],
+                       episodes=[5, 1, 3])
+    run = report.load_run(run_dir)
+    # Last 20% of 1000 steps: rows at 900 (1 episode, 0.0) and 1000 (3 episodes, 1.0).
+    assert report.final_value(run, 0.2) == pytest.approx(0.75)
+
+
+def test_unequal_length_runs_are_aligned_without_extrapolation(tmp_path):
+    long = make_run(tmp_path, "long", "goal", "sipp", 0, [0, 1000, 2000], [0.0, 1.0, 1.0])
+    short = make_run(tmp_path, "short", "goal", "sipp", 1, [0, 1000], [0.0, 0.5])
+    runs = [report.load_run(long), report.load_run(short)]
+    grid = report.step_grid(runs, 5)
+    np.testing.assert_allclose(grid, [0, 500, 1000, 1500, 2000])
+    np.testing.assert_allclose(report.interpolate_on_grid(runs[1], grid)[:3], [0.0, 0.25, 0.5])
+    assert np.isnan(report.interpolate_on_grid(runs[1], grid)[3:]).all()
+    mean, std, count = report.aligned_curves(runs, grid)
+    np.testing.assert_array_equal(count, [2, 2, 2, 1, 1])
+    np.testing.assert_allclose(mean, [0.0, 0.375, 0.75, 1.0, 1.0])
+    np.testing.assert_allclose(std[:3], [0.0, np.std([0.5, 0.25], ddof=1), np.std([1.0, 0.5], ddof=1)])
+    np.testing.assert_allclose(std[3:], 0.0)  # one run left: no spread drawn
+
+    out = tmp_path / "report"
+    assert main(["report", str(long), str(short), "--out", str(out)]) == 0
+    (row,) = read_csv(out / "final.csv")
+    assert row["live_steps_per_run"] == "2000;1000"  # the table says how far each went
+    assert "2k, 1k" in (out / "final.md").read_text()
+
+
+def test_smoothing_is_a_trailing_moving_average():
+    np.testing.assert_allclose(report.smooth(np.array([0.0, 1.0, 2.0, 3.0]), 2), [0.0, 0.5, 1.5, 2.5])
+    np.testing.assert_allclose(report.smooth(np.array([4.0, 2.0]), 1), [4.0, 2.0])
+
+
+def test_atari_report_sits_beside_the_quoted_paper_scores(tmp_path):
+    steps = [10_000, 20_000, 30_000, 40_000]
+    for seed, final in enumerate([100.0, 300.0]):
+        make_run(tmp_path / "runs", f"rnd_{seed}", "Gravitar", "atari_rnd", seed, steps,
+                 [0.0, 50.0, final, final], kind="atari")
+    make_run(tmp_path / "runs", "rnd_sipp_0", "ALE/Gravitar-v5", "atari_rnd_sipp", 0, steps,
+             [0.0, 50.0, 400.0, 400.0], kind="atari")
+    out = tmp_path / "atari_report"
+    assert main(["report", "--atari", str(tmp_path / "runs"), "--out", str(out),
+                 "--final-fraction", "0.3"]) == 0
+    assert (out / "atari_Gravitar.png").stat().st_size > 0
+    assert (out / "atari_Gravitar.svg").stat().st_size > 0
+    rows = read_csv(out / "atari.csv")
+    assert [(r["game"], r["agent"]) for r in rows] == [("Gravitar", "RND"), ("Gravitar", "RND+SIPP")]
+    rnd, rnd_sipp = rows
+    assert float(rnd["score_mean"]) == pytest.approx(200.0)
+    assert float(rnd["score_std"]) == pytest.approx(math.sqrt(2) * 100.0)
+    assert rnd["frames_per_run"] == "160000;160000"  # live steps x 4
+    assert rnd["paper_score_quoted"] == "3906" and rnd_sipp["paper_score_quoted"] == "4363"
+    assert float(rnd_sipp["score_mean"]) == pytest.approx(400.0)
+    md = (out / "atari.md").read_text()
+    assert "quoted from the paper" in md
+    assert "| Gravitar | RND | 2 | 200.0 | 141.4 | 160k, 160k | 3906 | ~2B |" in md
+
+
+def test_bad_run_directories_get_clear_errors(tmp_path, capsys):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["report", str(empty), "--out", str(tmp_path / "o")]) == 2
+    assert "no run directory here" in capsys.readouterr().err
+
+    run = make_run(tmp_path, "r", "goal", "sipp", 0, [100], [0.5])
+    (run / "metrics.csv").write_text("live_steps,episodes\n100,1\n")
+    with pytest.raises(report.ReportError, match="no column 'success_rate'"):
+        report.load_run(run)
+    (run / "metrics.csv").write_text("live_steps,episodes,success_rate\n100,0,\n")
+    with pytest.raises(report.ReportError, match="no numbers yet"):
+        report.load_run(run)
+
+    arena = make_run(tmp_path, "arena", "goal", "sipp", 0, [100], [0.5])
+    assert main(["report", "--atari", str(arena), "--out", str(tmp_path / "o")]) == 2
+    assert "Atari runs only" in capsys.readouterr().err
