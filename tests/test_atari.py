@@ -1,0 +1,139 @@
+"""Atari under the Machado et al. (2018) protocol: what a user relies on when comparing scores."""
+
+import numpy as np
+import pytest
+
+from sipp_pomdp.atari import MACHADO_PROTOCOL, AtariProtocol, make_atari_vector_env, rom_id
+
+BACKENDS = ["ale", "gymnasium"]
+
+
+def _random_actions(env, rng):
+    return rng.integers(0, env.single_action_space.n, size=env.num_envs)
+
+
+def test_default_protocol_is_machado_et_al():
+    p = AtariProtocol()
+    assert p == MACHADO_PROTOCOL
+    assert p.repeat_action_probability == 0.25
+    assert p.frameskip == 4
+    assert (p.frame_size, p.grayscale, p.frame_stack) == (84, True, 4)
+    assert p.terminal_on_life_loss is False
+    assert p.max_frames_per_episode == 108_000 and p.max_agent_steps_per_episode == 27_000
+    assert p.full_action_space is False
+    assert p.reward_clipping is False
+    with pytest.raises(ValueError):
+        AtariProtocol(repeat_action_probability=1.5)
+
+
+def test_game_names():
+    for name in ["Gravitar", "gravitar", "ALE/Gravitar-v5", "GravitarNoFrameskip-v4"]:
+        assert rom_id(name) == "gravitar"
+    assert rom_id("MontezumaRevenge") == "montezuma_revenge"
+    assert rom_id("ALE/MsPacman-v5") == "ms_pacman"
+    with pytest.raises(ValueError, match="did you mean gravitar"):
+        rom_id("Gravitr")
+
+
+@pytest.mark.parametrize("game", ["Gravitar", "Venture", "Solaris"])
+def test_hard_exploration_games_step_under_the_protocol(game):
+    env = make_atari_vector_env(game, num_envs=2, seed=0)
+    try:
+        assert env.protocol == MACHADO_PROTOCOL
+        assert env.backend == "ale"  # the installed ale-py has a native vector env
+        obs, info = env.reset()
+        assert obs.shape == (2, 4, 84, 84) and obs.dtype == np.uint8
+        lives = info["lives"].copy()
+        assert (lives > 0).all()
+        rng = np.random.default_rng(0)
+        for step in range(1, 3001):
+            obs, reward, terminated, truncated, info = env.step(_random_actions(env, rng))
+            assert obs.shape == (2, 4, 84, 84) and reward.shape == (2,)
+            assert (info["episode_frame_number"] == 4 * step).all()  # frame-skip 4
+            lost = info["lives"] < lives
+            if lost.any():
+                assert not terminated[lost].any(), "a lost life must not end the episode"
+                assert (info["lives"][lost] > 0).all()
+                break
+        else:
+            pytest.fail(f"{game}: no life lost in 3000 random steps")
+    finally:
+        env.close()
+
+
+def test_minimal_action_set():
+    env = make_atari_vector_env("Pong", num_envs=1, seed=0)
+    assert env.single_action_space.n == 6  # Pong's minimal set; the full set has 18
+    env.close()
+
+
+def test_sticky_actions_are_the_randomness():
+    """Same actions, different seeds: identical without sticky actions, different with them."""
+    def diverges(p):
+        env = make_atari_vector_env("Gravitar", 2, seed=0, protocol=AtariProtocol(repeat_action_probability=p))
+        env.reset()
+        rng = np.random.default_rng(1)
+        differ = False
+        for _ in range(100):
+            a = rng.integers(env.single_action_space.n)
+            obs, *_ = env.step(np.array([a, a]))
+            differ |= not np.array_equal(obs[0], obs[1])
+        env.close()
+        return differ
+
+    assert not diverges(0.0)
+    assert diverges(0.25)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_episodes_truncate_at_the_frame_cap(backend):
+    env = make_atari_vector_env(
+        "Gravitar", 2, seed=0, protocol=AtariProtocol(max_frames_per_episode=200), backend=backend
+    )
+    try:
+        assert env.protocol.max_frames_per_episode == 200
+        env.reset()
+        rng = np.random.default_rng(0)
+        for step in range(1, 51):
+            obs, reward, terminated, truncated, info = env.step(_random_actions(env, rng))
+            assert obs.shape == (2, 4, 84, 84) and obs.dtype == np.uint8
+            if step < 50:
+                assert not truncated.any()
+        assert truncated.all() and not terminated.any()
+        assert (info["episode"]["l"] == 50).all() and info["_episode"].all()
+        assert (info["episode_frame_number"] == 200).all()
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_raw_episode_scores_are_in_info(backend):
+    env = make_atari_vector_env(
+        "SpaceInvaders", 2, seed=0, protocol=AtariProtocol(max_frames_per_episode=1600), backend=backend
+    )
+    try:
+        env.reset()
+        rng = np.random.default_rng(0)
+        running = np.zeros(2)
+        scores, rewards_seen = [], []
+        for _ in range(401):
+            _, reward, terminated, truncated, info = env.step(_random_actions(env, rng))
+            running += reward
+            rewards_seen.append(reward)
+            if "episode" in info:
+                done = info["_episode"]
+                np.testing.assert_allclose(info["episode"]["r"][done], running[done])
+                scores += list(info["episode"]["r"][done])
+                running[done] = 0
+        assert len(scores) >= 2
+        assert max(scores) > 0
+        assert np.max(rewards_seen) > 1  # raw score increments (5..30 points), not clipped to 1
+    finally:
+        env.close()
+
+
+def test_bad_input_is_rejected():
+    with pytest.raises(ValueError, match="num_envs"):
+        make_atari_vector_env("Gravitar", 0, seed=0)
+    with pytest.raises(ValueError, match="backend"):
+        make_atari_vector_env("Gravitar", 1, seed=0, backend="envpool")
