@@ -1,0 +1,478 @@
+"""`sipp-pomdp record`: MP4 videos of episodes, headless.
+
+A policy (a run directory, a checkpoint, or ``random``) plays N episodes with
+given seeds on a task, an arena file or an Atari game; every step becomes one
+video frame:
+
+- arenas: the agent's first-person frame, scaled up with nearest-neighbour
+  (so the pixels shown are the pixels the agent saw), beside the overhead
+  view of the arena with the agent's trail (white line, current position a
+  filled dot) and the goal (a magenta ring); under them a line of text:
+  episode, step, reward so far, success.
+- Atari: the game screen (full colour, 210x160, scaled up) with the score.
+
+The MP4 is H.264 in yuv420p (what browsers play), written through
+imageio-ffmpeg with ``macro_block_size=1`` so frames are never silently
+resized; frame sizes are padded to even numbers because yuv420p needs them.
+The file is written under a temporary name and renamed when complete.
+Rendering honours ``MUJOCO_GL`` (``egl`` or ``osmesa``), so no display is needed.
+
+For training, :class:`TrainingVideos` records one evaluation episode every N
+live steps into ``RUN/videos/step_000123456.mp4``; it keeps its one env open,
+so each video costs the episode and its encoding, nothing else.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+FRAME_STACK = 4  # as the vector envs stack frames (contract)
+TRAIL_COLOR = (255, 255, 255)
+AGENT_COLOR = (255, 255, 255)
+GOAL_COLOR = (255, 0, 255)
+TEXT_COLOR = (235, 235, 235)
+BAR_COLOR = (24, 24, 24)
+DEFAULT_ARENA_FPS = 25
+DEFAULT_ATARI_FPS = 30  # two times real time at frame-skip 4 (60 Hz / 4 = 15 agent steps/s)
+DEFAULT_ARENA_SCALE = 4  # 84 -> 336 pixels
+DEFAULT_ATARI_SCALE = 3  # 210x160 -> 630x480 pixels
+ENV_KWARGS = ("frame_skip", "size", "reward", "max_steps", "quality")  # config env keys make_env takes
+
+
+# --------------------------------------------------------------------------- frame composition
+
+
+def upscale_nearest(frame: np.ndarray, scale: int) -> np.ndarray:
+    """Each pixel becomes a scale x scale block (no interpolation)."""
+    if scale < 1:
+        raise ValueError(f"scale must be >= 1, got {scale}")
+    return np.repeat(np.repeat(frame, scale, axis=0), scale, axis=1)
+
+
+def pad_to(image: np.ndarray, height: int, width: int) -> np.ndarray:
+    """Pad with black at the bottom and right to (height, width)."""
+    h, w = image.shape[:2]
+    if h > height or w > width:
+        raise ValueError(f"image {h}x{w} does not fit in {height}x{width}")
+    out = np.zeros((height, width, 3), dtype=np.uint8)
+    out[:h, :w] = image
+    return out
+
+
+def pad_even(image: np.ndarray) -> np.ndarray:
+    """yuv420p needs an even width and height."""
+    h, w = image.shape[:2]
+    return pad_to(image, h + h % 2, w + w % 2) if (h % 2 or w % 2) else image
+
+
+def text_bar(text: str, width: int, height: int = 28) -> np.ndarray:
+    """A dark bar with one line of text, shrunk to fit the width."""
+    import cv2
+
+    bar = np.full((height, width, 3), BAR_COLOR, dtype=np.uint8)
+    font, thickness = cv2.FONT_HERSHEY_SIMPLEX, 1
+    scale = 0.5 * height / 28
+    (tw, th), _ = cv2.getTextSize(text, font, scale, thickness)
+    if tw > width - 8:
+        scale *= (width - 8) / tw
+        (tw, th), _ = cv2.getTextSize(text, font, scale, thickness)
+    cv2.putText(bar, text, (4, (height + th) // 2), font, scale, TEXT_COLOR, thickness, cv2.LINE_AA)
+    return bar
+
+
+def draw_overhead(overhead: np.ndarray, trail: list[tuple[int, int]], goal: tuple[int, int] | None) -> np.ndarray:
+    """The overhead view with the agent's trail, its current position, and the goal marked."""
+    import cv2
+
+    image = np.ascontiguousarray(overhead.copy())
+    size = image.shape[0]
+    radius = max(3, size // 60)
+    if goal is not None:
+        cv2.circle(image, tuple(int(v) for v in goal), radius + 3, GOAL_COLOR, max(1, size // 160), cv2.LINE_AA)
+    if len(trail) >= 2:
+        points = np.array(trail, dtype=np.int32).reshape(-1, 1, 2)
+        cv2.polylines(image, [points], False, TRAIL_COLOR, max(1, size // 200), cv2.LINE_AA)
+    if trail:
+        cv2.circle(image, tuple(int(v) for v in trail[-1]), radius, AGENT_COLOR, -1, cv2.LINE_AA)
+    return image
+
+
+def compose_arena_frame(first_person: np.ndarray, overhead: np.ndarray, text: str, scale: int = 4,
+                        trail: list[tuple[int, int]] = (), goal: tuple[int, int] | None = None) -> np.ndarray:
+    """[first-person x scale | overhead with trail and goal] over a text line; even-sized uint8 RGB."""
+    left = upscale_nearest(first_person, scale)
+    right = draw_overhead(overhead, list(trail), goal)
+    height = max(left.shape[0], right.shape[0])
+    top = np.hstack([pad_to(left, height, left.shape[1]), pad_to(right, height, right.shape[1])])
+    return pad_even(np.vstack([top, text_bar(text, top.shape[1], bar_height(top.shape[1]))]))
+
+
+def compose_atari_frame(screen: np.ndarray, text: str, scale: int = 3) -> np.ndarray:
+    """The game screen x scale over a text line with the score; even-sized uint8 RGB."""
+    top = upscale_nearest(screen, scale)
+    return pad_even(np.vstack([top, text_bar(text, top.shape[1], bar_height(top.shape[1]))]))
+
+
+def bar_height(width: int) -> int:
+    return int(np.clip(width // 24, 16, 40))
+
+
+def arena_text(episode: int, episodes: int, step: int, reward: float, success: bool) -> str:
+    return f"episode {episode}/{episodes}   step {step}   reward {reward:.2f}   success {'yes' if success else 'no'}"
+
+
+def atari_text(episode: int, episodes: int, step: int, score: float) -> str:
+    return f"episode {episode}/{episodes}   step {step}   score {score:g}"
+
+
+# --------------------------------------------------------------------------- writing MP4
+
+
+class Mp4Writer:
+    """H.264 / yuv420p MP4 through imageio-ffmpeg; the file appears only when closed without error."""
+
+    def __init__(self, path: str | Path, fps: float, crf: int = 18):
+        import imageio.v2 as imageio
+
+        self.path = Path(path)
+        if self.path.suffix.lower() != ".mp4":
+            raise ValueError(f"{self.path}: the video file must end in .mp4")
+        if fps <= 0:
+            raise ValueError(f"fps must be positive, got {fps}")
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, self._tmp = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=".mp4", dir=self.path.parent)
+        os.close(fd)
+        self.frames = 0
+        self.shape: tuple[int, ...] | None = None
+        self._writer = imageio.get_writer(
+            self._tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", pixelformat="yuv420p",
+            macro_block_size=1, ffmpeg_log_level="error",
+            ffmpeg_params=["-crf", str(crf), "-movflags", "+faststart"],
+        )
+
+    def append(self, frame: np.ndarray) -> None:
+        if frame.dtype != np.uint8 or frame.ndim != 3 or frame.shape[2] != 3:
+            raise ValueError(f"frames must be uint8 (H, W, 3), got {frame.dtype} {frame.shape}")
+        if frame.shape[0] % 2 or frame.shape[1] % 2:
+            raise ValueError(f"yuv420p needs even frame sizes, got {frame.shape[:2]}")
+        if self.shape is None:
+            self.shape = frame.shape
+        elif frame.shape != self.shape:
+            raise ValueError(f"frame size changed from {self.shape} to {frame.shape}")
+        self._writer.append_data(frame)
+        self.frames += 1
+
+    def close(self, keep: bool = True) -> None:
+        self._writer.close()
+        if keep and self.frames:
+            os.replace(self._tmp, self.path)
+        elif os.path.exists(self._tmp):
+            os.unlink(self._tmp)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, *_):
+        self.close(keep=exc_type is None)
+
+
+# --------------------------------------------------------------------------- envs and policies
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """What to record on: kind 'arena' (a task name or an arena file) or 'atari' (a game)."""
+
+    kind: str
+    name: str
+    kwargs: tuple = ()  # (key, value) pairs for make_env
+
+    @classmethod
+    def from_config(cls, config: dict) -> "EnvSpec":
+        """The env of a run's config.yaml (`env: {kind, name, ...}`)."""
+        env = config["env"]
+        kwargs = tuple((k, env[k]) for k in ENV_KWARGS if env.get(k) is not None) if env["kind"] == "arena" else ()
+        return cls(kind=env["kind"], name=str(env["name"]), kwargs=kwargs)
+
+    @property
+    def label(self) -> str:
+        return Path(self.name).stem if self.name.endswith((".yaml", ".yml")) else self.name
+
+
+class RandomPolicy:
+    """Uniformly random actions, seeded; has the act() of a loaded policy."""
+
+    def __init__(self, n_actions: int, seed: int = 0):
+        self.n_actions = n_actions
+        self.rng = np.random.default_rng(seed)
+
+    def act(self, obs_batch: np.ndarray, deterministic: bool = False) -> np.ndarray:
+        return self.rng.integers(self.n_actions, size=len(obs_batch))
+
+
+def make_recording_env(spec: EnvSpec):
+    """One env whose observation is the frame stack the policy was trained on."""
+    if spec.kind == "arena":
+        from gymnasium.wrappers import FrameStackObservation
+
+        from sipp_pomdp.envs import make_env
+
+        env = make_env(spec.name, **dict(spec.kwargs))
+        return FrameStackObservation(env, FRAME_STACK, padding_type="reset")
+    if spec.kind == "atari":
+        env = make_atari_recording_env(spec.name)
+        max_steps = dict(spec.kwargs).get("max_steps")
+        if max_steps is not None:
+            from gymnasium.wrappers import TimeLimit
+
+            env = TimeLimit(env, max_episode_steps=int(max_steps))
+        return env
+    raise ValueError(f"unknown env kind {spec.kind!r} (expected 'arena' or 'atari')")
+
+
+def make_atari_recording_env(game: str):
+    """One Atari env under the training protocol (sticky actions, frame-skip 4,
+    84x84 gray stack of 4): the Gymnasium-backend env of sipp_pomdp.atari."""
+    from sipp_pomdp import atari
+
+    return atari._make_single_env(atari.rom_id(game), atari.MACHADO_PROTOCOL)
+
+
+def atari_screen(env) -> np.ndarray:
+    """The emulator's current full-colour screen (210x160x3), whatever the observation is."""
+    return env.unwrapped.ale.getScreenRGB()
+
+
+def load_recording_policy(source: str, env=None, seed: int = 0, device: str = "cpu"):
+    """(policy, config or None) from 'random', a run directory or a checkpoint."""
+    if source == "random":
+        if env is None:
+            raise ValueError("the random policy needs an env: give --task, --arena or --atari")
+        return RandomPolicy(int(env.action_space.n), seed), None
+    if not Path(source).exists():
+        raise FileNotFoundError(f"{source}: no such run directory or checkpoint (or say 'random')")
+    from sipp_pomdp.agent import load_policy
+
+    return load_policy(source, device=device)
+
+
+# --------------------------------------------------------------------------- episodes
+
+
+@dataclass
+class EpisodeResult:
+    seed: int
+    steps: int
+    reward: float
+    success: bool | None
+    frames: int  # video frames written for this episode
+
+
+def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode: int = 1, episodes: int = 1,
+                   scale: int = 4, overhead_size: int | None = None, deterministic: bool = False,
+                   hold_frames: int = 0) -> EpisodeResult:
+    """Play one episode from reset(seed) and write one frame per step (plus the reset frame)."""
+    frames_before = writer.frames
+    obs, info = env.reset(seed=seed)
+    base = env.unwrapped
+    overhead_size = overhead_size or 84 * scale
+    trail: list[tuple[int, int]] = []
+    step, reward, success = 0, 0.0, False
+
+    def frame() -> np.ndarray:
+        if kind == "atari":
+            return compose_atari_frame(atari_screen(env), atari_text(episode, episodes, step, reward), scale)
+        pixel = base.overhead_pixel(info["agent_pos"], overhead_size)
+        trail.append((int(pixel[0]), int(pixel[1])))
+        goal_pos = info.get("goal_pos")
+        goal = None if goal_pos is None else tuple(int(v) for v in base.overhead_pixel(goal_pos, overhead_size))
+        return compose_arena_frame(np.asarray(obs)[-1], base.render_overhead(overhead_size),
+                                   arena_text(episode, episodes, step, reward, success), scale, trail, goal)
+
+    writer.append(frame())
+    while True:
+        action = policy.act(np.asarray(obs)[None], deterministic=deterministic)[0]
+        obs, r, terminated, truncated, info = env.step(action)
+        step += 1
+        reward += float(r)
+        success = bool(info.get("success", False))
+        last = frame()
+        writer.append(last)
+        if terminated or truncated:
+            break
+    for _ in range(hold_frames):
+        writer.append(last)
+    return EpisodeResult(seed=seed, steps=step, reward=reward, success=success if kind == "arena" else None,
+                         frames=writer.frames - frames_before)
+
+
+def record(policy, env, path: str | Path, seeds: list[int], kind: str, fps: float, scale: int = 4,
+           overhead_size: int | None = None, deterministic: bool = False, hold_frames: int = 0) -> list[EpisodeResult]:
+    """One MP4 holding one episode per seed, in order."""
+    results = []
+    with Mp4Writer(path, fps) as writer:
+        for i, seed in enumerate(seeds):
+            results.append(record_episode(env, policy, seed, writer, kind, i + 1, len(seeds), scale,
+                                          overhead_size, deterministic, hold_frames))
+    return results
+
+
+class TrainingVideos:
+    """For `train --video-every N`: one evaluation episode every N live steps into RUN/videos/.
+
+    Call :meth:`maybe_record` after each rollout with the live-step count; it
+    records when a multiple of N has been passed since the last video. The
+    env is made once and reused.
+    """
+
+    def __init__(self, run_dir: str | Path, config: dict, every: int, seed: int = 0, fps: float | None = None,
+                 scale: int | None = None, deterministic: bool = False):
+        if every <= 0:
+            raise ValueError(f"--video-every must be positive, got {every}")
+        self.dir = Path(run_dir) / "videos"
+        self.spec = EnvSpec.from_config(config)
+        self.every = every
+        self.seed = seed
+        self.fps = fps or (DEFAULT_ATARI_FPS if self.spec.kind == "atari" else DEFAULT_ARENA_FPS)
+        self.scale = scale or (DEFAULT_ATARI_SCALE if self.spec.kind == "atari" else DEFAULT_ARENA_SCALE)
+        self.deterministic = deterministic
+        self.next_step = every
+        self._env = None
+        self.videos = 0
+
+    def due(self, live_steps: int) -> bool:
+        return live_steps >= self.next_step
+
+    def maybe_record(self, policy, live_steps: int) -> Path | None:
+        if not self.due(live_steps):
+            return None
+        self.next_step = (live_steps // self.every + 1) * self.every
+        return self.record(policy, live_steps)
+
+    def record(self, policy, live_steps: int) -> Path:
+        if self._env is None:
+            self._env = make_recording_env(self.spec)
+        path = self.dir / f"step_{live_steps:09d}.mp4"
+        # A new seed per video, so successive videos show different starts.
+        record(policy, self._env, path, [self.seed + self.videos], self.spec.kind, self.fps, self.scale,
+               deterministic=self.deterministic)
+        self.videos += 1
+        return path
+
+    def close(self) -> None:
+        if self._env is not None:
+            self._env.close()
+            self._env = None
+
+
+# --------------------------------------------------------------------------- command line
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("policy", metavar="POLICY",
+                        help="a run directory, a checkpoint (.pt), or 'random'")
+    env = parser.add_mutually_exclusive_group()
+    env.add_argument("--task", help="one of the five tasks (goal, goal_behind_wall, ...)")
+    env.add_argument("--arena", metavar="FILE", help="an Animal-AI arena file")
+    env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
+    parser.add_argument("--episodes", type=int, default=1, help="episodes to record (default 1)")
+    parser.add_argument("--seeds", type=int, nargs="+", metavar="SEED",
+                        help="one reset seed per episode (default: 0, 1, ..., episodes-1)")
+    parser.add_argument("--out", metavar="FILE.mp4", help="where the video goes (default: under videos/)")
+    parser.add_argument("--fps", type=float, help=f"frames per second (default {DEFAULT_ARENA_FPS} arenas, "
+                                                   f"{DEFAULT_ATARI_FPS} Atari)")
+    parser.add_argument("--scale", type=int, help="nearest-neighbour upscaling of the frame "
+                        f"(default {DEFAULT_ARENA_SCALE} arenas, {DEFAULT_ATARI_SCALE} Atari)")
+    parser.add_argument("--overhead-size", type=int, help="overhead view in pixels (default 84 x scale)")
+    parser.add_argument("--max-steps", type=int, help="cut episodes at this many agent steps")
+    parser.add_argument("--quality", choices=["fast", "high"], help="arena render quality")
+    parser.add_argument("--deterministic", action="store_true", help="take the most probable action")
+    parser.add_argument("--hold", type=float, default=0.5, metavar="SECONDS",
+                        help="repeat each episode's last frame this long (default 0.5)")
+    parser.add_argument("--device", default="cpu", help="torch device for the policy (default cpu)")
+
+
+def _env_spec(args: argparse.Namespace, config: dict | None) -> EnvSpec:
+    if args.task:
+        from sipp_pomdp.envs import TASKS
+
+        if args.task not in TASKS:
+            raise ValueError(f"unknown task {args.task!r}; tasks: {', '.join(TASKS)}")
+        spec = EnvSpec("arena", args.task)
+    elif args.arena:
+        if not Path(args.arena).is_file():
+            raise FileNotFoundError(f"{args.arena}: no such arena file")
+        spec = EnvSpec("arena", args.arena)
+    elif args.atari:
+        spec = EnvSpec("atari", args.atari)
+    elif config is not None:
+        spec = EnvSpec.from_config(config)  # the env the policy was trained on
+    else:
+        raise ValueError("say what to record on: --task, --arena or --atari")
+    kwargs = dict(spec.kwargs)
+    if spec.kind == "arena" and config is not None and config["env"]["kind"] == "arena":
+        # Frames as the policy saw them in training (frame-skip, size, reward), on whichever arena.
+        kwargs = {**dict(EnvSpec.from_config(config).kwargs), **kwargs}
+    if args.max_steps is not None:
+        kwargs["max_steps"] = args.max_steps
+    if args.quality is not None:
+        if spec.kind != "arena":
+            raise ValueError("--quality is for arenas")
+        kwargs["quality"] = args.quality
+    return EnvSpec(spec.kind, spec.name, tuple(sorted(kwargs.items())))
+
+
+def _default_out(args: argparse.Namespace, spec: EnvSpec, seeds: list[int]) -> Path:
+    seed_part = f"seed{seeds[0]}" if len(seeds) == 1 else f"seeds{seeds[0]}-{seeds[-1]}"
+    source = Path(args.policy)
+    if args.policy != "random" and source.is_dir():
+        return source / "videos" / f"{spec.label}_{seed_part}.mp4"
+    policy = "random" if args.policy == "random" else source.stem
+    return Path("videos") / f"{spec.label}_{policy}_{seed_part}.mp4"
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.seeds is not None:
+        seeds = list(args.seeds)
+    elif args.episodes >= 1:
+        seeds = list(range(args.episodes))
+    else:
+        print("record: --episodes must be >= 1", file=sys.stderr)
+        return 2
+    if args.seeds is not None and args.episodes not in (1, len(seeds)):
+        print(f"record: --episodes {args.episodes} but {len(seeds)} seeds given", file=sys.stderr)
+        return 2
+    try:
+        policy, config = (None, None) if args.policy == "random" else load_recording_policy(args.policy, device=args.device)
+        spec = _env_spec(args, config)
+        env = make_recording_env(spec)
+        if policy is None:
+            policy, _ = load_recording_policy("random", env, seed=seeds[0])
+    except (ValueError, FileNotFoundError, KeyError) as exc:
+        print(f"record: {exc}", file=sys.stderr)
+        return 2
+    atari = spec.kind == "atari"
+    fps = args.fps or (DEFAULT_ATARI_FPS if atari else DEFAULT_ARENA_FPS)
+    scale = args.scale or (DEFAULT_ATARI_SCALE if atari else DEFAULT_ARENA_SCALE)
+    out = Path(args.out) if args.out else _default_out(args, spec, seeds)
+    try:
+        results = record(policy, env, out, seeds, spec.kind, fps, scale, args.overhead_size,
+                         args.deterministic, hold_frames=int(round(args.hold * fps)))
+    except ValueError as exc:
+        print(f"record: {exc}", file=sys.stderr)
+        return 2
+    finally:
+        env.close()
+    for i, r in enumerate(results, 1):
+        outcome = "" if r.success is None else f", success {'yes' if r.success else 'no'}"
+        what = "score" if atari else "reward"
+        print(f"episode {i} (seed {r.seed}): {r.steps} steps, {what} {r.reward:g}{outcome}")
+    print(f"wrote {out} ({sum(r.frames for r in results)} frames, {fps:g} fps)")
+    return 0
