@@ -25,6 +25,9 @@ Vector envs use ``AutoresetMode.NEXT_STEP`` like every Gymnasium vector env:
 the step after a done returns the new episode's first observation with
 reward 0.
 
+``make_atari_env(game)`` gives one such env (obs (4, 84, 84)) for code that
+steps envs one by one.
+
 Backends: ale-py's own ``AtariVectorEnv`` (steps all games in native
 threads) when the installed ale-py has it; otherwise Gymnasium's
 ``AsyncVectorEnv`` over ``AtariPreprocessing`` + ``FrameStackObservation``.
@@ -133,7 +136,7 @@ def make_atari_vector_env(
     if backend == "auto":
         backend = "ale" if has_native_vector_env() else "gymnasium"
     if backend == "ale":
-        env = _make_ale_vector_env(rom, num_envs, protocol, num_threads)
+        env = ResetPaddedFrameStack(_make_ale_vector_env(rom, num_envs, protocol, num_threads), protocol.frame_stack)
     elif backend == "gymnasium":
         env = _make_gymnasium_vector_env(rom, num_envs, protocol)
     else:
@@ -156,7 +159,7 @@ def _make_ale_vector_env(rom: str, num_envs: int, protocol: AtariProtocol, num_t
         img_height=protocol.frame_size,
         img_width=protocol.frame_size,
         grayscale=True,
-        stack_num=protocol.frame_stack,
+        stack_num=1,  # stacked by ResetPaddedFrameStack: ALE's own stack pads with zeros
         frameskip=protocol.frameskip,
         maxpool=protocol.maxpool,
         noop_max=protocol.noop_max,
@@ -164,6 +167,16 @@ def _make_ale_vector_env(rom: str, num_envs: int, protocol: AtariProtocol, num_t
         reward_clipping=protocol.reward_clipping,
         use_fire_reset=protocol.fire_reset,
     )
+
+
+def make_atari_env(game: str, protocol: AtariProtocol = MACHADO_PROTOCOL) -> gym.Env:
+    """One env of ``game`` under ``protocol``: obs (4, 84, 84) uint8, raw rewards.
+
+    ``AtariPreprocessing`` + ``FrameStackObservation(padding_type="reset")``
+    over ale-py's ``AtariEnv``; frame for frame the same as one env of
+    ``make_atari_vector_env``. Seed it with ``reset(seed=...)``.
+    """
+    return _make_single_env(rom_id(game), protocol)
 
 
 def _make_single_env(rom: str, protocol: AtariProtocol):
@@ -198,6 +211,36 @@ def _make_single_env(rom: str, protocol: AtariProtocol):
 def _make_gymnasium_vector_env(rom: str, num_envs: int, protocol: AtariProtocol):
 
     return gym.vector.AsyncVectorEnv([functools.partial(_make_single_env, rom, protocol)] * num_envs)
+
+
+class ResetPaddedFrameStack(gym.vector.VectorWrapper):
+    """Stack the last ``stack`` frames of a one-frame vector env, filling a new
+    episode's stack with its first frame, exactly as
+    ``FrameStackObservation(env, stack, padding_type="reset")`` does for one env
+    (the contract every frame stack here follows; REPLAY rebuilds stacks that way)."""
+
+    def __init__(self, env, stack: int):
+        super().__init__(env)
+        frame_shape = env.single_observation_space.shape[1:]
+        self.single_observation_space = gym.spaces.Box(0, 255, (stack,) + frame_shape, np.uint8)
+        self.observation_space = gym.vector.utils.batch_space(self.single_observation_space, self.num_envs)
+        self._stack = np.zeros((self.num_envs, stack) + frame_shape, dtype=np.uint8)
+        self._starting = np.zeros(self.num_envs, dtype=bool)  # this step's obs begins an episode (autoreset)
+
+    def reset(self, *, seed=None, options=None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        mask = np.ones(self.num_envs, bool) if not options or "reset_mask" not in options else options["reset_mask"]
+        self._stack[mask] = obs[mask, :1]
+        self._starting[mask] = False
+        return self._stack.copy(), info
+
+    def step(self, actions):
+        obs, rewards, terminations, truncations, info = self.env.step(actions)
+        self._stack[:, :-1] = self._stack[:, 1:]
+        self._stack[:, -1] = obs[:, 0]
+        self._stack[self._starting] = obs[self._starting, :1]
+        self._starting = np.logical_or(terminations, truncations)
+        return self._stack.copy(), rewards, terminations, truncations, info
 
 
 class AtariVectorEnv(RecordEpisodeStatistics):

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sipp_pomdp.atari import MACHADO_PROTOCOL, AtariProtocol, make_atari_vector_env, rom_id
+from sipp_pomdp.atari import MACHADO_PROTOCOL, AtariProtocol, make_atari_env, make_atari_vector_env, rom_id
 
 BACKENDS = ["ale", "gymnasium"]
 
@@ -130,6 +130,41 @@ def test_raw_episode_scores_are_in_info(backend):
         assert np.max(rewards_seen) > 1  # raw score increments (5..30 points), not clipped to 1
     finally:
         env.close()
+
+
+def test_backends_and_the_single_env_give_the_same_frames():
+    """Without sticky actions the game is deterministic, so the ALE vector env, the
+    Gymnasium vector env and the single env must agree pixel for pixel, including
+    the reset-padded stack of a new episode after the frame cap."""
+    protocol = AtariProtocol(repeat_action_probability=0.0, max_frames_per_episode=120)
+    ale = make_atari_vector_env("Gravitar", 2, seed=0, protocol=protocol, backend="ale")
+    gym_vec = make_atari_vector_env("Gravitar", 2, seed=0, protocol=protocol, backend="gymnasium")
+    single = make_atari_env("ALE/Gravitar-v5", protocol=protocol)
+    try:
+        obs_a, _ = ale.reset()
+        obs_g, _ = gym_vec.reset()
+        obs_s, _ = single.reset(seed=0)
+        assert single.observation_space.shape == (4, 84, 84)
+        np.testing.assert_array_equal(obs_a, obs_g)
+        np.testing.assert_array_equal(obs_a[0], obs_s)
+        assert (obs_a[:, 0] == obs_a[:, 3]).all()  # a new episode's stack repeats its first frame
+        rng = np.random.default_rng(0)
+        for step in range(35):  # the cap ends the episode at step 30; the next obs starts a new one
+            actions = rng.integers(0, 18, size=2)
+            obs_a, reward_a, _, trunc_a, _ = ale.step(actions)
+            obs_g, reward_g, _, trunc_g, _ = gym_vec.step(actions)
+            np.testing.assert_array_equal(obs_a, obs_g)
+            np.testing.assert_array_equal(trunc_a, trunc_g)
+            np.testing.assert_array_equal(reward_a, reward_g)
+            if step < 30:
+                obs_s, *_ = single.step(int(actions[0]))
+                np.testing.assert_array_equal(obs_a[0], obs_s)
+            if step == 30:
+                assert (obs_a[:, 0] == obs_a[:, 3]).all()
+    finally:
+        ale.close()
+        gym_vec.close()
+        single.close()
 
 
 def test_bad_input_is_rejected():
