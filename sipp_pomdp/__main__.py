@@ -1,0 +1,5 @@
+import sys
+
+from sipp_pomdp.cli import main
+
+sys.exit(main())

@@ -1,0 +1,310 @@
+"""The arena as a Gymnasium environment: first-person 84x84 RGB, Discrete(9).
+
+Each agent step repeats the action for ``frame_skip`` frames of physics (no
+rendering in between, no Python per physics substep) and renders one frame.
+Reward ``binary`` (the SIPP tasks): 1 for reaching a good goal, else 0.
+Reward ``animalai``: Animal-AI's scoring (ARENAS.md). ``info`` always holds
+``success``, ``agent_pos`` and ``goal_pos`` (in the arena file's coordinates:
+x, y up, z), ``score`` (the Animal-AI score so far), ``arena_index`` and, at
+the end of an episode whose arena sets a pass mark, ``passed``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import gymnasium
+import mujoco
+import numpy as np
+from gymnasium import spaces
+
+from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
+from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
+from sipp_pomdp.arena.world import (
+    AGENT_RADIUS, AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS, World, build_world, initial_yaw,
+)
+
+# Discrete(9) = [none, forward, backward] x [none, right, left], flattened row-major.
+MOVES = (0.0, 1.0, -1.0)
+TURNS = (0.0, -1.0, 1.0)  # right = clockwise from above = negative yaw
+REWARD_MODES = ("binary", "animalai")
+QUALITIES = ("fast", "high")
+EAT_MARGIN = 0.05
+OVERHEAD_EXTENT = ARENA_SIZE + 1.0
+
+
+def action_meaning(action: int) -> str:
+    move = ("", "forward", "backward")[action // 3]
+    turn = ("", "right", "left")[action % 3]
+    return "+".join(p for p in (move, turn) if p) or "noop"
+
+
+def is_dark(frame: int, blackouts: tuple[int, ...]) -> bool:
+    """Animal-AI blackouts: listed frames toggle the light; [-N] toggles every N frames."""
+    if not blackouts:
+        return False
+    if blackouts[0] < 0:
+        period = -blackouts[0]
+        return (frame // period) % 2 == 1
+    return sum(1 for b in blackouts if b <= frame) % 2 == 1
+
+
+class ArenaEnv(gymnasium.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
+
+    def __init__(
+        self,
+        arena: str | Path | ArenaConfig,
+        *,
+        reward: str = "binary",
+        frame_skip: int = 2,
+        max_steps: int | None = None,
+        size: int = 84,
+        quality: str = "fast",
+        render_mode: str | None = None,
+        render_view: str = "first_person",
+        render_size: int = 256,
+        arena_index: int | None = None,
+        lenient: bool = False,
+    ):
+        if reward not in REWARD_MODES:
+            raise ValueError(f"reward must be one of {REWARD_MODES}, got {reward!r}")
+        if quality not in QUALITIES:
+            raise ValueError(f"quality must be one of {QUALITIES}, got {quality!r}")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
+        if render_view not in ("first_person", "overhead"):
+            raise ValueError(f"render_view must be 'first_person' or 'overhead', got {render_view!r}")
+        if frame_skip < 1 or size < 8:
+            raise ValueError("frame_skip must be >= 1 and size >= 8")
+        if isinstance(arena, ArenaConfig):
+            self.config = arena
+        else:
+            from sipp_pomdp.envs import resolve_arena
+
+            self.config = load_arena_config(resolve_arena(arena), lenient=lenient)
+        if arena_index is not None and not 0 <= arena_index < len(self.config.arenas):
+            raise ValueError(f"arena_index {arena_index} out of range: the file has {len(self.config.arenas)} arenas")
+        self.reward_mode = reward
+        self.frame_skip = frame_skip
+        self.max_steps = max_steps
+        self.size = size
+        self.quality = quality
+        self.render_mode = render_mode
+        self.render_view = render_view
+        self.render_size = render_size
+        self.fixed_arena_index = arena_index
+        self.observation_space = spaces.Box(0, 255, (size, size, 3), dtype=np.uint8)
+        self.action_space = spaces.Discrete(9)
+
+        self._renderer = None  # made at the first reset, in the process that steps the env
+        self._next_cycle = 0
+        self.world: World | None = None
+        self.data: mujoco.MjData | None = None
+        self.arena_index = 0
+
+    # ------------------------------------------------------------------ episode
+
+    def _choose_arena(self, seeded: bool, options: dict | None) -> int:
+        n = len(self.config.arenas)
+        if options and "arena_index" in options:
+            index = int(options["arena_index"])
+            if not 0 <= index < n:
+                raise ValueError(f"arena_index {index} out of range: the file has {n} arenas")
+            return index
+        if self.fixed_arena_index is not None:
+            return self.fixed_arena_index
+        if self.config.randomize_arenas:
+            return int(self.np_random.integers(n))
+        if seeded:  # a seeded reset starts the cycle again, so a seed fixes the episode
+            self._next_cycle = 0
+        index = self._next_cycle % n
+        self._next_cycle += 1
+        return index
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        self.arena_index = self._choose_arena(seed is not None, options)
+        arena = self.config.arenas[self.arena_index]
+        agent, objects = layout_arena(arena, self.np_random)
+        self.world = build_world(agent, objects, self.quality)
+        model = self.world.model
+        self.data = mujoco.MjData(model)
+        self.data.qpos[self.world.agent_qpos[3]] = initial_yaw(agent)
+        for adr, velocity in self.world.bounce:
+            self.data.qvel[adr:adr + 3] = velocity
+        mujoco.mj_forward(model, self.data)
+        if self._renderer is None:
+            from sipp_pomdp.arena.renderer import ArenaRenderer
+
+            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight)
+        self._renderer.set_model(model)
+
+        self._arena = arena
+        self._time_limit = self.max_steps if self.max_steps is not None else arena.time_limit
+        self._steps = 0
+        self._frame = 0
+        self._score = 0.0
+        self._eaten = np.zeros(len(self.world.goals), dtype=bool)
+        self._multi_left = sum(g.multi and g.reward > 0 for g in self.world.goals)
+        self._success = False
+        return self._observe(), self._info(done=False)
+
+    def step(self, action):
+        if self.world is None:
+            raise RuntimeError("call reset() before step()")
+        action = int(action)
+        if not 0 <= action < 9:
+            raise ValueError(f"action must be in 0..8, got {action}")
+        move, turn = MOVES[action // 3], TURNS[action % 3]
+        model, data = self.world.model, self.data
+        yaw_adr = self.world.agent_qpos[3]
+        terminated = False
+        score_before = self._score
+        for _ in range(self.frame_skip):
+            yaw = data.qpos[yaw_adr]
+            data.ctrl[0] = move * AGENT_SPEED * math.cos(yaw)
+            data.ctrl[1] = move * AGENT_SPEED * math.sin(yaw)
+            data.ctrl[2] = turn * AGENT_TURN_RATE
+            mujoco.mj_step(model, data, nstep=FRAME_SUBSTEPS)
+            self._frame += 1
+            terminated = self._touch_goals_and_zones()
+            if terminated:
+                break
+        self._steps += 1
+        if self._time_limit:
+            self._score -= 1.0 / self._time_limit
+        truncated = bool(self._time_limit) and self._steps >= self._time_limit and not terminated
+        if self.reward_mode == "binary":
+            reward = 1.0 if (terminated and self._success) else 0.0
+        else:
+            reward = self._score - score_before
+        return self._observe(), reward, terminated, truncated, self._info(done=terminated or truncated)
+
+    def _touch_goals_and_zones(self) -> bool:
+        """Collect goals the agent touches and apply zones; True if the episode ends."""
+        data = self.data
+        agent = data.xpos[self.world.agent_body]
+        for k, goal in enumerate(self.world.goals):
+            if self._eaten[k]:
+                continue
+            if np.linalg.norm(agent - data.xpos[goal.body]) > AGENT_RADIUS + goal.radius + EAT_MARGIN:
+                continue
+            self._eaten[k] = True
+            self._score += goal.reward
+            self._hide_goal(goal)
+            if goal.reward > 0 and not goal.multi:
+                self._success = True
+                return True
+            if goal.ends_episode:  # a bad goal
+                return True
+            if goal.multi and goal.reward > 0:
+                self._multi_left -= 1
+                if self._multi_left == 0:
+                    self._success = True
+                    return True
+        for zone in self.world.zones:
+            if agent[2] > AGENT_RADIUS + 0.2:
+                break  # above the floor (on a ramp or a wall): zones do not act
+            dx, dy = agent[0] - zone.centre[0], agent[1] - zone.centre[1]
+            c, s = math.cos(zone.yaw), math.sin(zone.yaw)
+            lx, ly = c * dx + s * dy, -s * dx + c * dy
+            if abs(lx) <= zone.half[0] and abs(ly) <= zone.half[1]:
+                if zone.type == "DeathZone":
+                    self._score -= 1.0
+                    return True
+                # HotZone: a small cost for each frame inside it
+                self._score -= (10.0 / self._time_limit if self._time_limit else 0.01) / self.frame_skip
+        return False
+
+    def _hide_goal(self, goal) -> None:
+        """Move an eaten goal far below the floor, out of sight and out of reach."""
+        model, data = self.world.model, self.data
+        jnt = model.body_jntadr[goal.body]
+        if jnt >= 0:
+            adr = model.jnt_qposadr[jnt]
+            data.qpos[adr:adr + 3] = (-100.0, -100.0, -100.0)
+            data.qvel[model.jnt_dofadr[jnt]:model.jnt_dofadr[jnt] + 6] = 0.0
+        else:
+            model.body_pos[goal.body] = (-100.0, -100.0, -100.0)
+        mujoco.mj_kinematics(model, data)
+
+    # ------------------------------------------------------------------ views
+
+    def _observe(self) -> np.ndarray:
+        if is_dark(self._frame, self._arena.blackouts):
+            return np.zeros(self.observation_space.shape, dtype=np.uint8)
+        return self._renderer.render(self.data, self.world.eye_camera, self.size, self.size)
+
+    def render(self):
+        if self.render_mode != "rgb_array" or self.world is None:
+            return None
+        if self.render_view == "overhead":
+            return self.render_overhead(self.render_size)
+        return self.render_first_person(self.render_size)
+
+    def render_first_person(self, size: int = 256) -> np.ndarray:
+        return self._renderer.render(self.data, self.world.eye_camera, size, size)
+
+    def render_overhead(self, size: int = 256) -> np.ndarray:
+        """Top-down orthographic view of the whole 40 x 40 arena (1 unit of margin)."""
+        if self.world is None:
+            raise RuntimeError("call reset() before render_overhead()")
+        return self._renderer.render(self.data, self.world.overhead_camera, size, size)
+
+    @staticmethod
+    def overhead_pixel(pos, size: int = 256) -> tuple[int, int]:
+        """(column, row) in ``render_overhead(size)`` of an arena position (x, y, z), y up."""
+        x, _, z = pos
+        col = (x + (OVERHEAD_EXTENT - ARENA_SIZE) / 2) / OVERHEAD_EXTENT * size
+        row = (ARENA_SIZE + (OVERHEAD_EXTENT - ARENA_SIZE) / 2 - z) / OVERHEAD_EXTENT * size
+        return int(round(col)), int(round(row))
+
+    # ------------------------------------------------------------------ state
+
+    @property
+    def agent_position(self) -> np.ndarray:
+        """The agent's centre in arena coordinates (x, y up, z)."""
+        p = self.data.xpos[self.world.agent_body]
+        return np.array([p[0], p[2] - AGENT_RADIUS, p[1]])
+
+    @property
+    def agent_rotation(self) -> float:
+        """Degrees clockwise from +z, as in arena files."""
+        yaw = self.data.qpos[self.world.agent_qpos[3]]
+        return (90.0 - math.degrees(yaw)) % 360.0
+
+    def goal_positions(self) -> np.ndarray:
+        out = []
+        for k, g in enumerate(self.world.goals):
+            if g.reward > 0 and not self._eaten[k]:
+                p = self.data.xpos[g.body]
+                out.append([p[0], p[2] - g.radius, p[1]])
+        return np.array(out, dtype=np.float64).reshape(-1, 3)
+
+    def _info(self, done: bool) -> dict:
+        goals = self.goal_positions()
+        agent = self.agent_position
+        if len(goals):
+            goal = goals[np.argmin(np.linalg.norm(goals - agent, axis=1))]
+        else:
+            goal = np.full(3, np.nan)
+        passed = None
+        if done and self._arena.pass_mark is not None:
+            passed = bool(self._score >= self._arena.pass_mark)
+        return {
+            "success": bool(self._success),
+            "agent_pos": agent,
+            "goal_pos": goal,
+            "score": float(self._score),
+            "passed": passed,
+            "arena_index": int(self.arena_index),
+            "steps": int(self._steps),
+        }
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        super().close()

@@ -1,0 +1,81 @@
+"""Offscreen rendering of an arena: the agent's eye and the overhead view.
+
+One renderer per env for its lifetime: the GL context is made once, and the
+``MjrContext`` (meshes and textures on the GPU, ~25 ms to build) is kept
+across resets whenever the new model's meshes and textures are the same,
+which they are when only positions, rotations, sizes of primitives and
+colours change. Only what the agent sees is rendered, once per agent step.
+"""
+
+from __future__ import annotations
+
+import hashlib
+
+import mujoco
+import numpy as np
+
+from sipp_pomdp.arena import gl
+
+
+def _render_assets_key(model: mujoco.MjModel) -> str:
+    h = hashlib.blake2b(digest_size=16)
+    for arr in (model.mesh_vert, model.mesh_face, model.mesh_vertadr, model.tex_data, model.tex_width):
+        h.update(np.ascontiguousarray(arr).tobytes())
+    h.update(bytes([int(model.vis.quality.offsamples)]))
+    h.update(int(model.vis.quality.shadowsize).to_bytes(4, "little"))
+    return h.hexdigest()
+
+
+class ArenaRenderer:
+    def __init__(self, max_width: int, max_height: int):
+        self.gl_context, self.backend = gl.create_context(max_width, max_height)
+        self._mjr: mujoco.MjrContext | None = None
+        self._assets_key: str | None = None
+        self._scene: mujoco.MjvScene | None = None
+        self._model: mujoco.MjModel | None = None
+        self._option = mujoco.MjvOption()
+        self._perturb = mujoco.MjvPerturb()
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._buffers: dict[tuple[int, int], np.ndarray] = {}
+        self.contexts_built = 0  # how many MjrContexts this renderer has made (tests check reuse)
+
+    def set_model(self, model: mujoco.MjModel) -> None:
+        """Point the renderer at a (new) model, rebuilding GPU assets only if they differ."""
+        self.gl_context.make_current()
+        key = _render_assets_key(model)
+        if self._mjr is None or key != self._assets_key:
+            if self._mjr is not None:
+                self._mjr.free()
+            self._mjr = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
+            mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._mjr)
+            self._assets_key = key
+            self.contexts_built += 1
+        if self._scene is None or self._model is None or model.ngeom > self._model.ngeom:
+            self._scene = mujoco.MjvScene(model, maxgeom=max(500, 2 * model.ngeom + 50))
+        self._model = model
+
+    def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int) -> np.ndarray:
+        """An RGB uint8 (height, width, 3) image, top row first."""
+        self.gl_context.make_current()
+        self._camera.fixedcamid = camera_id
+        mujoco.mjv_updateScene(self._model, data, self._option, self._perturb, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        viewport = mujoco.MjrRect(0, 0, width, height)
+        mujoco.mjr_render(viewport, self._scene, self._mjr)
+        buf = self._buffers.get((width, height))
+        if buf is None:
+            buf = self._buffers[(width, height)] = np.empty((height, width, 3), dtype=np.uint8)
+        mujoco.mjr_readPixels(buf, None, viewport, self._mjr)
+        return buf[::-1].copy()
+
+    def close(self) -> None:
+        if self._mjr is not None:
+            self._mjr.free()
+            self._mjr = None
+        if self.gl_context is not None:
+            try:
+                self.gl_context.free()
+            except Exception:  # noqa: BLE001 - freeing at interpreter exit can fail harmlessly
+                pass
+            self.gl_context = None
