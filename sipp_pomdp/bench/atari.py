@@ -1,0 +1,158 @@
+"""`sipp-pomdp bench atari`: RND training steps/s on an Atari game beside the raw env.
+
+For each number of envs (default 8 and 32) it measures, in the same process
+and one after another:
+
+- ``vector env``: ale-py's threaded vector env (``make_atari_vector_env``)
+  stepped with random actions: the ceiling an Atari learner could reach;
+- ``single envs``: the same number of single envs (``make_atari_env``)
+  stepped one by one with random actions, which is how the trainer steps
+  them (slots that can pause for REPLAY);
+- ``training``: the ``atari_rnd`` agent's rollout + GAE + PPO/RND update
+  (``sipp_pomdp.agent.ppo.PPO``), live steps per second of wall time, after
+  one untimed warm-up iteration; RND's random-action initialisation is not
+  part of it.
+
+and the ratio training / vector env. Steps are agent steps (4 frames each).
+The machine is shared, so compare figures from one run only.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+import time
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--game", default="Gravitar", help="ALE game (default: Gravitar)")
+    parser.add_argument("--agent", default="atari_rnd", help="agent preset to train (default: atari_rnd)")
+    parser.add_argument("--envs", type=int, nargs="+", default=[8, 32], metavar="N",
+                        help="numbers of envs to measure (default: 8 32)")
+    parser.add_argument("--env-seconds", type=float, default=5.0,
+                        help="seconds to step each raw env configuration (default: 5)")
+    parser.add_argument("--iterations", type=int, default=3,
+                        help="timed training iterations (rollout + update) per configuration (default: 3)")
+    parser.add_argument("--n-steps", type=int, default=None,
+                        help="override the preset's ppo.n_steps (rollout length per env)")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads; 0 = torch's default")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=None,
+                        help="also write the results as CSV (.csv) or JSON (.json)")
+
+
+def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
+    """Random-action steps/s of ale-py's threaded vector env."""
+    import numpy as np
+
+    from sipp_pomdp.atari import make_atari_vector_env
+
+    env = make_atari_vector_env(game, num_envs, seed, backend="ale")
+    rng = np.random.default_rng(seed)
+    env.reset()
+    n = env.single_action_space.n
+    for _ in range(20):  # let the threads spin up
+        env.step(rng.integers(0, n, num_envs))
+    steps, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        env.step(rng.integers(0, n, num_envs))
+        steps += num_envs
+    elapsed = time.perf_counter() - start
+    env.close()
+    return steps / elapsed
+
+
+def measure_single_envs(game: str, num_envs: int, seconds: float, seed: int) -> float:
+    """Random-action steps/s of single envs stepped one after another, with autoreset."""
+    import numpy as np
+
+    from sipp_pomdp.atari import make_atari_env
+
+    envs = [make_atari_env(game) for _ in range(num_envs)]
+    for i, env in enumerate(envs):
+        env.reset(seed=seed + i)
+    rng = np.random.default_rng(seed)
+    n = envs[0].action_space.n
+    steps, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        for env in envs:
+            _, _, terminated, truncated, _ = env.step(int(rng.integers(n)))
+            if terminated or truncated:
+                env.reset()
+        steps += num_envs
+    elapsed = time.perf_counter() - start
+    for env in envs:
+        env.close()
+    return steps / elapsed
+
+
+def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed: int,
+                     n_steps: int | None = None) -> tuple[float, dict]:
+    """Live steps/s of the agent's collect + advantages + update, after one warm-up iteration."""
+    from sipp_pomdp.agent.config import resolve_config
+    from sipp_pomdp.agent.environments import make_env_fns, training_seeds
+    from sipp_pomdp.agent.ppo import PPO
+
+    sets = [f"ppo.n_steps={n_steps}"] if n_steps else []
+    config = resolve_config(agent, "atari", game, seed, num_envs=num_envs, sets=sets)
+    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed)
+    try:
+        ppo.start(training_seeds(seed, num_envs), rnd_warm_up=False)
+
+        def iteration():
+            ppo.collect()
+            ppo.compute_advantages()
+            return ppo.update()
+
+        iteration()  # untimed: first allocations and torch's kernel choices
+        live_before, start = ppo.live_steps, time.perf_counter()
+        for _ in range(iterations):
+            stats = iteration()
+        elapsed = time.perf_counter() - start
+        return (ppo.live_steps - live_before) / elapsed, {k: float(v) for k, v in stats.items()}
+    finally:
+        ppo.close()
+
+
+def run(args: argparse.Namespace) -> int:
+    import torch
+
+    from sipp_pomdp.atari import rom_id
+
+    if any(n < 1 for n in args.envs) or args.iterations < 1 or args.env_seconds <= 0:
+        print("error: --envs values and --iterations must be >= 1 and --env-seconds > 0", file=sys.stderr)
+        return 2
+    try:
+        rom_id(args.game)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.threads > 0:
+        torch.set_num_threads(args.threads)
+    print(f"bench atari: {args.game}, agent {args.agent}, torch {torch.__version__} with "
+          f"{torch.get_num_threads()} threads; agent steps/s (4 frames each)", flush=True)
+    rows = []
+    for n in args.envs:
+        vector = measure_vector_env(args.game, n, args.env_seconds, args.seed)
+        single = measure_single_envs(args.game, n, args.env_seconds, args.seed)
+        train, _ = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps)
+        row = {"game": args.game, "agent": args.agent, "num_envs": n, "vector_env_sps": round(vector, 1),
+               "single_envs_sps": round(single, 1), "train_sps": round(train, 1),
+               "train_over_vector_env": round(train / vector, 4)}
+        rows.append(row)
+        print(f"  {n:3d} envs: vector env {vector:8.0f}/s   single envs {single:8.0f}/s   "
+              f"training {train:7.1f}/s   training / vector env = {train / vector:.3f}", flush=True)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        if args.out.suffix == ".json":
+            args.out.write_text(json.dumps(rows, indent=2) + "\n")
+        else:
+            with open(args.out, "w", newline="") as f:
+                writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+                writer.writeheader()
+                writer.writerows(rows)
+        print(f"wrote {args.out}")
+    return 0
