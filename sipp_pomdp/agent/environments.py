@@ -1,0 +1,57 @@
+"""A run config's ``env`` section -> factories of frame-stacked single envs, and seeds.
+
+Each factory gives what one sub-env of ``sipp_pomdp.envs.make_vector_env``
+would be: the arena env wrapped in ``FrameStackObservation(env, k,
+padding_type="reset")``. The agent steps them one by one (see slots.py).
+
+Seeds: training episodes start from seeds drawn in [0, 2**31); evaluation
+uses the fixed seeds ``EVAL_SEED_BASE + k`` >= 2**31, so the two never meet.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+
+EVAL_SEED_BASE = 2**31
+ARENA_KWARGS = ("frame_skip", "max_steps", "reward", "quality")
+
+
+def make_env_fn(env_config: dict, render_mode: str | None = None) -> Callable:
+    """A zero-argument factory of one frame-stacked env for ``env_config``."""
+    kind, name = env_config["kind"], env_config["name"]
+    if kind == "arena":
+        def make():
+            import gymnasium as gym
+
+            from sipp_pomdp.envs import make_env
+
+            kwargs = {k: env_config[k] for k in ARENA_KWARGS if k in env_config}
+            env = make_env(name, render_mode=render_mode, **kwargs)
+            return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack", 4), padding_type="reset")
+        return make
+    if kind == "atari":
+        def make():
+            from sipp_pomdp import atari
+
+            if not hasattr(atari, "make_atari_env"):
+                raise RuntimeError("sipp_pomdp.atari has no make_atari_env(game) for single, stackable Atari envs")
+            return atari.make_atari_env(name)
+        return make
+    raise ValueError(f"unknown env kind {kind!r}; expected 'arena' or 'atari'")
+
+
+def make_env_fns(env_config: dict, num_envs: int, render_mode: str | None = None) -> list[Callable]:
+    return [make_env_fn(env_config, render_mode) for _ in range(num_envs)]
+
+
+def training_seeds(seed: int, num_envs: int, start: int = 0) -> list[int]:
+    """Reset seeds of the env slots of run ``seed``, its ``start``-th (re)start.
+    A resumed run (start = 1, 2, ...) draws fresh episodes rather than repeating them."""
+    state = np.random.SeedSequence([int(seed), int(start)]).generate_state(num_envs, dtype=np.uint32)
+    return [int(s) % EVAL_SEED_BASE for s in state]
+
+
+def evaluation_seeds(episodes: int) -> list[int]:
+    return [EVAL_SEED_BASE + k for k in range(episodes)]

@@ -1,0 +1,165 @@
+"""REPLAY's parts: stored episodes, the imitation buffer, and playback.
+
+An episode is kept as single uint8 frames (the newest frame of each
+observation the agent saw, plus the final observation's), so ten 1000-step
+arena episodes take 10 x 1001 x 84 x 84 x 3 bytes = 212 MB. Playback
+rebuilds each frame stack exactly as Gymnasium's
+``FrameStackObservation(env, k, padding_type="reset")`` built it live: the
+stack at step t holds frames t-k+1 .. t, and indices before the episode's
+start repeat the reset frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class Episode:
+    """One finished live episode, as REPLAY stores and plays it back."""
+
+    frames: np.ndarray    # (T + 1, *frame_shape) uint8: newest frame of obs_0 .. obs_T (obs_T = final obs)
+    actions: np.ndarray   # (T,) int64, the actions taken
+    rewards: np.ndarray   # (T,) float32, raw extrinsic rewards
+    terminated: bool      # False: cut by the time limit, so playback bootstraps from obs_T
+    arrival: int = 0      # order of arrival in the buffer (ties go to the newer)
+
+    def __len__(self) -> int:
+        return len(self.actions)
+
+    @property
+    def ret(self) -> float:
+        """Undiscounted extrinsic return: what the buffer ranks by."""
+        return float(self.rewards.sum())
+
+    def stack(self, t: int, stack_size: int) -> np.ndarray:
+        """The frame stack the agent saw at step t (t == len(self) gives the final obs)."""
+        return frame_stack(self.frames, t, stack_size)
+
+
+def frame_stack(frames: np.ndarray, t: int, stack_size: int) -> np.ndarray:
+    """Frames t-k+1 .. t, padding before the start with frame 0 (padding_type="reset")."""
+    return frames[np.maximum(np.arange(t - stack_size + 1, t + 1), 0)]
+
+
+class ImitationBuffer:
+    """The L highest-return episodes seen so far whose return exceeds ``threshold``.
+
+    A full buffer admits an episode whose return is at least the lowest stored
+    return and evicts the lowest, the oldest among equals: ties go to the newer
+    episode, so with a binary reward the buffer is a FIFO queue of the last L
+    successes.
+    """
+
+    def __init__(self, capacity: int, threshold: float):
+        if capacity < 1:
+            raise ValueError(f"imitation buffer capacity must be >= 1, got {capacity}")
+        self.capacity = int(capacity)
+        self.threshold = float(threshold)
+        self.episodes: list[Episode] = []
+        self.arrivals = 0
+
+    def __len__(self) -> int:
+        return len(self.episodes)
+
+    def add(self, episode: Episode) -> bool:
+        """Offer a finished episode; True if it was stored."""
+        if episode.ret <= self.threshold:
+            return False
+        if len(self.episodes) >= self.capacity:
+            worst = min(range(len(self.episodes)), key=lambda i: (self.episodes[i].ret, self.episodes[i].arrival))
+            if episode.ret < self.episodes[worst].ret:
+                return False
+            del self.episodes[worst]
+        episode.arrival = self.arrivals
+        self.arrivals += 1
+        self.episodes.append(episode)
+        return True
+
+    def sample(self, rng: np.random.Generator) -> Episode:
+        """A stored episode, uniformly at random."""
+        if not self.episodes:
+            raise IndexError("the imitation buffer is empty")
+        return self.episodes[int(rng.integers(len(self.episodes)))]
+
+    def returns(self) -> list[float]:
+        return [e.ret for e in self.episodes]
+
+    @property
+    def nbytes(self) -> int:
+        return sum(e.frames.nbytes + e.actions.nbytes + e.rewards.nbytes for e in self.episodes)
+
+    def state_dict(self) -> dict:
+        """Tensors and plain Python only, so checkpoints load with weights_only=True."""
+        import torch
+
+        return {
+            "capacity": self.capacity,
+            "threshold": self.threshold,
+            "arrivals": self.arrivals,
+            "episodes": [
+                {"frames": torch.from_numpy(e.frames), "actions": torch.from_numpy(e.actions),
+                 "rewards": torch.from_numpy(e.rewards), "terminated": bool(e.terminated), "arrival": e.arrival}
+                for e in self.episodes
+            ],
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        self.capacity = int(state["capacity"])
+        self.threshold = float(state["threshold"])
+        self.arrivals = int(state["arrivals"])
+        self.episodes = [
+            Episode(frames=e["frames"].numpy(), actions=e["actions"].numpy(), rewards=e["rewards"].numpy(),
+                    terminated=bool(e["terminated"]), arrival=int(e["arrival"]))
+            for e in state["episodes"]
+        ]
+
+
+class EpisodeRecorder:
+    """Collects one env slot's live episode as single frames while it is played."""
+
+    def __init__(self):
+        self.frames: list[np.ndarray] = []
+        self.actions: list[int] = []
+        self.rewards: list[float] = []
+
+    def start(self, obs: np.ndarray) -> None:
+        """Begin an episode at its first observation (a stack; its newest frame is kept)."""
+        self.frames = [np.array(obs[-1], copy=True)]
+        self.actions, self.rewards = [], []
+
+    def step(self, action: int, reward: float, next_obs: np.ndarray) -> None:
+        """Record a transition; ``next_obs`` is the final observation when the episode ended."""
+        self.frames.append(np.array(next_obs[-1], copy=True))
+        self.actions.append(int(action))
+        self.rewards.append(float(reward))
+
+    def finish(self, terminated: bool) -> Episode:
+        return Episode(frames=np.stack(self.frames), actions=np.asarray(self.actions, dtype=np.int64),
+                       rewards=np.asarray(self.rewards, dtype=np.float32), terminated=bool(terminated))
+
+
+class Playback:
+    """An env slot playing back a stored episode: the replay's observation,
+    the stored action and reward, step by step."""
+
+    def __init__(self, episode: Episode, stack_size: int):
+        self.episode = episode
+        self.stack_size = stack_size
+        self.t = 0
+
+    def obs(self) -> np.ndarray:
+        return self.episode.stack(self.t, self.stack_size)
+
+    def action(self) -> int:
+        return int(self.episode.actions[self.t])
+
+    def step(self) -> tuple[float, bool, bool, np.ndarray | None]:
+        """Advance one step -> (reward, ended, truncated, final obs if ended else None)."""
+        reward = float(self.episode.rewards[self.t])
+        self.t += 1
+        if self.t < len(self.episode):
+            return reward, False, False, None
+        return reward, True, not self.episode.terminated, self.episode.stack(self.t, self.stack_size)

@@ -1,0 +1,123 @@
+"""The SIPP paper's actor-critic: the Nature CNN (Mnih et al. 2015) with a
+policy head and a value head (and, with RND, an intrinsic value head).
+
+Observations arrive as the uint8 frame stacks the vector env gives:
+(B, 4, 84, 84, 3) for the RGB arenas (12 input channels) or (B, 4, 84, 84)
+for Atari (4 channels). They stay uint8 until they reach the network's
+device, where ``forward`` turns them into floats in [0, 1]. On CPU the
+convolutions run in ``channels_last`` layout, which the arena stacks give for
+free: (B, 4, H, W, 3) -> (B, H, W, 12) is already pixel-major.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+from torch import nn
+
+
+def layer_init(layer: nn.Module, std: float = math.sqrt(2), bias: float = 0.0) -> nn.Module:
+    """Orthogonal weights, constant bias (the PPO implementation details of Huang et al.)."""
+    nn.init.orthogonal_(layer.weight, std)
+    nn.init.constant_(layer.bias, bias)
+    return layer
+
+
+def input_channels(obs_shape: tuple[int, ...]) -> int:
+    """Channels the CNN sees: (4, 84, 84, 3) -> 12, (4, 84, 84) -> 4."""
+    if len(obs_shape) == 4 and obs_shape[1:] == (84, 84, 3):
+        return obs_shape[0] * 3
+    if len(obs_shape) == 3 and obs_shape[1:] == (84, 84):
+        return obs_shape[0]
+    raise ValueError(
+        f"the Nature CNN takes frame stacks of shape (stack, 84, 84, 3) (RGB) or (stack, 84, 84) "
+        f"(grayscale), got {tuple(obs_shape)}"
+    )
+
+
+class ActorCritic(nn.Module):
+    """Nature CNN trunk -> 512 features -> policy logits, extrinsic value
+    and (``intrinsic_value=True``) an intrinsic value for RND."""
+
+    def __init__(self, obs_shape: tuple[int, ...], num_actions: int, intrinsic_value: bool = False,
+                 channels_last: bool = True):
+        super().__init__()
+        self.obs_shape = tuple(int(d) for d in obs_shape)
+        self.num_actions = int(num_actions)
+        self.rgb = len(self.obs_shape) == 4
+        self.channels_last = channels_last
+        self.trunk = nn.Sequential(
+            layer_init(nn.Conv2d(input_channels(self.obs_shape), 32, 8, stride=4)), nn.ReLU(),
+            layer_init(nn.Conv2d(32, 64, 4, stride=2)), nn.ReLU(),
+            layer_init(nn.Conv2d(64, 64, 3, stride=1)), nn.ReLU(),
+            nn.Flatten(),
+            layer_init(nn.Linear(64 * 7 * 7, 512)), nn.ReLU(),
+        )
+        self.policy = layer_init(nn.Linear(512, self.num_actions), std=0.01)
+        self.value = layer_init(nn.Linear(512, 1), std=1.0)
+        self.value_int = layer_init(nn.Linear(512, 1), std=1.0) if intrinsic_value else None
+        if channels_last:
+            self.to(memory_format=torch.channels_last)
+
+    @property
+    def device(self) -> torch.device:
+        return self.policy.weight.device
+
+    def preprocess(self, obs) -> torch.Tensor:
+        """uint8 stacks (B, *obs_shape) on any device -> float (B, C, 84, 84) in [0, 1] on ours."""
+        x = torch.as_tensor(obs).to(self.device, non_blocking=True)
+        if tuple(x.shape[1:]) != self.obs_shape:
+            raise ValueError(f"expected observations of shape (B, {self.obs_shape}), got {tuple(x.shape)}")
+        if self.rgb:  # (B, F, H, W, 3) -> (B, H, W, F*3) -> a channels_last (B, F*3, H, W) view
+            b, f, h, w, c = x.shape
+            x = x.permute(0, 2, 3, 1, 4).reshape(b, h, w, f * c).permute(0, 3, 1, 2)
+            if not self.channels_last:
+                x = x.contiguous()
+        elif self.channels_last:
+            x = x.contiguous(memory_format=torch.channels_last)
+        return x.float().mul_(1.0 / 255.0)
+
+    def forward(self, obs):
+        """-> (logits (B, A), value (B,), intrinsic value (B,) or None)."""
+        hidden = self.trunk(self.preprocess(obs))
+        value_int = self.value_int(hidden).squeeze(-1) if self.value_int is not None else None
+        return self.policy(hidden), self.value(hidden).squeeze(-1), value_int
+
+
+def gumbel_argmax(logits: np.ndarray, rngs: list[np.random.Generator]) -> np.ndarray:
+    """Sample one action per row of ``logits`` using that row's own generator,
+    so a row's draw does not depend on how many rows share the batch."""
+    noise = np.stack([rng.gumbel(size=logits.shape[1]) for rng in rngs])
+    return np.argmax(logits + noise, axis=1)
+
+
+class Policy:
+    """A trained actor for evaluation and video: uint8 stacks in, actions out."""
+
+    def __init__(self, model: ActorCritic):
+        self.model = model.eval()
+
+    @property
+    def obs_shape(self) -> tuple[int, ...]:
+        return self.model.obs_shape
+
+    @torch.inference_mode()
+    def logits(self, obs) -> np.ndarray:
+        logits, _, _ = self.model(obs)
+        return logits.float().cpu().numpy()
+
+    def act(self, obs, deterministic: bool = False, rngs: list[np.random.Generator] | None = None) -> np.ndarray:
+        """Actions for a batch of stacks as the vector env gives them.
+
+        ``deterministic`` takes the most probable action; otherwise one action is
+        sampled per row, from ``rngs[i]`` when given (reproducible per episode)
+        or from torch's global generator.
+        """
+        logits = self.logits(obs)
+        if deterministic:
+            return logits.argmax(axis=1)
+        if rngs is not None:
+            return gumbel_argmax(logits, rngs)
+        return torch.distributions.Categorical(logits=torch.from_numpy(logits)).sample().numpy()

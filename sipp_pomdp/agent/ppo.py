@@ -1,0 +1,405 @@
+"""PPO from pixels, with REPLAY and RND as options of the one algorithm.
+
+Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
+
+1. ``collect``: T steps in each of N env slots. A slot acts in its live env,
+   or, with REPLAY, plays back an episode from the imitation buffer; either
+   way the current network gives the value and log-probability.
+2. ``compute_advantages``: GAE over extrinsic rewards (episodic) and, with
+   RND, over intrinsic rewards (non-episodic), mixed by their coefficients.
+3. ``update``: epochs x minibatches of the clipped policy loss, clipped value
+   loss(es), entropy bonus (and RND's predictor loss), with advantage
+   normalisation and gradient-norm clipping.
+
+REPLAY (SIPP, "Match or Replay"; DESIGN.md): at every episode boundary a
+slot, with probability ``replay.prob`` and a non-empty buffer, plays back a
+stored episode instead of acting; its live env stays paused (see slots.py).
+Finished live episodes whose extrinsic return beats the threshold are
+offered to the buffer. Replayed steps are not interactions: they are counted
+apart from ``live_steps``, the budget and every x-axis.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import gymnasium as gym
+import numpy as np
+import torch
+from torch.distributions import Categorical
+
+from sipp_pomdp.agent.imitation import EpisodeRecorder, ImitationBuffer, Playback
+from sipp_pomdp.agent.networks import ActorCritic
+from sipp_pomdp.agent.slots import EnvSlots
+from sipp_pomdp.agent.storage import RolloutStorage
+
+
+# --------------------------------------------------------------------------- math
+
+
+def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,
+                gamma: float, lam: float) -> tuple[torch.Tensor, torch.Tensor]:
+    """Generalised advantage estimation over (T, N) tensors.
+
+    ``ends[t]`` = 1 where transition t ended an episode: no bootstrap across
+    it. ``next_value`` (N,) is the value of the observation after step T-1.
+    Pass ``ends`` of zeros for non-episodic (intrinsic) returns.
+    Returns (advantages, returns = advantages + values).
+    """
+    advantages = torch.zeros_like(rewards)
+    last = torch.zeros_like(next_value)
+    for t in reversed(range(rewards.shape[0])):
+        following_value = next_value if t == rewards.shape[0] - 1 else values[t + 1]
+        nonterminal = 1.0 - ends[t]
+        delta = rewards[t] + gamma * following_value * nonterminal - values[t]
+        last = delta + gamma * lam * nonterminal * last
+        advantages[t] = last
+    return advantages, advantages + values
+
+
+def clipped_value_loss(new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor,
+                       clip: float | None) -> torch.Tensor:
+    """0.5 * mean of the larger of the unclipped and clipped squared errors
+    (the value may move at most ``clip`` from its collection-time estimate)."""
+    unclipped = (new_values - returns) ** 2
+    if clip is None:
+        return 0.5 * unclipped.mean()
+    clipped = (old_values + (new_values - old_values).clamp(-clip, clip) - returns) ** 2
+    return 0.5 * torch.max(unclipped, clipped).mean()
+
+
+def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.Tensor, entropy: torch.Tensor,
+             new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor, *,
+             clip: float, value_clip: float | None, vf_coef: float, ent_coef: float,
+             norm_adv: bool) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+    """The clipped surrogate objective as one loss to minimise:
+    policy loss - ent_coef * entropy + vf_coef * value loss."""
+    if norm_adv:
+        advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
+    log_ratio = new_logp - old_logp
+    ratio = log_ratio.exp()
+    policy_loss = torch.max(-advantages * ratio, -advantages * ratio.clamp(1 - clip, 1 + clip)).mean()
+    value_loss = clipped_value_loss(new_values, old_values, returns, value_clip)
+    entropy_mean = entropy.mean()
+    loss = policy_loss - ent_coef * entropy_mean + vf_coef * value_loss
+    with torch.no_grad():
+        stats = {
+            "policy_loss": policy_loss.detach(),
+            "value_loss": value_loss.detach(),
+            "entropy": entropy_mean.detach(),
+            "approx_kl": ((ratio - 1) - log_ratio).mean(),  # Schulman's unbiased estimator
+            "clip_fraction": ((ratio - 1).abs() > clip).float().mean(),
+        }
+    return loss, stats
+
+
+def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
+    var = returns.var().item()
+    return float("nan") if var == 0 else 1.0 - (returns - values).var().item() / var
+
+
+# --------------------------------------------------------------------------- the agent
+
+
+class PPO:
+    """The learner and its env slots. ``agent_config`` is a resolved preset's
+    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``)."""
+
+    def __init__(self, env_fns: list[Callable[[], gym.Env]], agent_config: dict, seed: int,
+                 device: str | torch.device = "cpu", update_threads: int | None = None):
+        self.cfg = agent_config["ppo"]
+        self.replay_cfg = agent_config["replay"]
+        self.rnd_cfg = agent_config["rnd"]
+        self.device = torch.device(device)
+        # Collection runs the network on N observations between env steps: one
+        # thread is fastest there (more only spin and wait); the update's
+        # minibatches use ``update_threads`` (default: torch's current setting).
+        self.update_threads = update_threads or torch.get_num_threads()
+        self.envs = EnvSlots(env_fns)
+        self.num_envs = self.envs.num_envs
+        self.obs_shape = tuple(self.envs.single_observation_space.shape)
+        self.stack_size = self.obs_shape[0]
+        num_actions = int(self.envs.single_action_space.n)
+
+        self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg["enabled"],
+                                 channels_last=self.device.type == "cpu").to(self.device)
+        params = list(self.model.parameters())
+        self.rnd = self.reward_normalizer = None
+        rnd_frame_shape = None
+        if self.rnd_cfg["enabled"]:
+            from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
+
+            self._last_frame = last_frame
+            rnd_frame_shape = tuple(last_frame(np.zeros((1,) + self.obs_shape, np.uint8)).shape[1:])
+            self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg["feature_dim"]).to(self.device)
+            self.reward_normalizer = RewardNormalizer(self.num_envs, self.rnd_cfg["gamma_int"])
+            params += list(self.rnd.predictor.parameters())
+        self.params = params
+        self.optimizer = torch.optim.Adam(params, lr=self.cfg["lr"], eps=self.cfg["adam_eps"])
+        self.storage = RolloutStorage(self.cfg["n_steps"], self.num_envs, self.obs_shape, rnd_frame_shape)
+
+        self.buffer = None
+        if self.replay_cfg["enabled"]:
+            if self.replay_cfg["logp"] not in ("current", "zero"):
+                raise ValueError(f"replay.logp must be 'current' or 'zero', got {self.replay_cfg['logp']!r}")
+            self.buffer = ImitationBuffer(self.replay_cfg["buffer_size"], self.replay_cfg["threshold"])
+        self.rng = np.random.default_rng(seed)  # replay decisions and RND's random warm-up actions
+
+        # counters (checkpointed)
+        self.live_steps = 0       # env interactions: the budget and every x-axis
+        self.replayed_steps = 0   # steps played back from the buffer (not interactions)
+        self.episodes = 0         # finished live episodes
+        self.iteration = 0
+
+        # per-slot state (not checkpointed: a resumed run starts fresh episodes)
+        self.live_obs: np.ndarray | None = None
+        self.playback: list[Playback | None] = [None] * self.num_envs
+        self.recorders = [EpisodeRecorder() for _ in range(self.num_envs)] if self.buffer is not None else None
+        self.episode_return = np.zeros(self.num_envs)
+        self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
+        self.next_value = self.next_value_int = None
+
+    # ------------------------------------------------------------------ slots
+
+    def start(self, seeds: list[int], rnd_warm_up: bool = True) -> None:
+        """Reset the envs; with RND, first initialise its observation statistics."""
+        self.live_obs = self.envs.reset(seeds)
+        if self.rnd is not None and rnd_warm_up and self.rnd_cfg["init_steps"] > 0:
+            self._rnd_warm_up(self.rnd_cfg["init_steps"])
+        self.episode_return[:] = 0
+        self.episode_length[:] = 0
+        for i in range(self.num_envs):
+            self._begin_episode(i)
+
+    def _rnd_warm_up(self, steps_per_slot: int) -> None:
+        """Random-action steps (counted as live steps: they are interactions) whose
+        last frames initialise RND's observation mean and std (Burda et al.)."""
+        frames = []
+        for step in range(steps_per_slot):
+            for i in range(self.num_envs):
+                result = self.envs.step(i, int(self.rng.integers(self.envs.single_action_space.n)))
+                self.live_obs[i] = result.obs
+            self.live_steps += self.num_envs
+            frames.append(self._last_frame(self.live_obs))
+            if len(frames) == 128 or step == steps_per_slot - 1:
+                self.rnd.update_obs_stats(torch.from_numpy(np.concatenate(frames)))
+                frames = []
+
+    def _begin_episode(self, i: int) -> None:
+        """At a slot's episode boundary: replay a stored episode with probability
+        ``replay.prob`` (if the buffer has one), else resume the live env."""
+        if self.buffer is not None and len(self.buffer) > 0 and self.rng.random() < self.replay_cfg["prob"]:
+            self.playback[i] = Playback(self.buffer.sample(self.rng), self.stack_size)
+            return
+        self.playback[i] = None
+        if self.recorders is not None:
+            self.recorders[i].start(self.live_obs[i])
+
+    def current_obs(self) -> np.ndarray:
+        """What each slot observes now: its live obs, or its replay's rebuilt stack."""
+        obs = self.live_obs.copy()
+        for i, playback in enumerate(self.playback):
+            if playback is not None:
+                obs[i] = playback.obs()
+        return obs
+
+    # ------------------------------------------------------------------ 1. collect
+
+    @torch.inference_mode()
+    def collect(self) -> dict:
+        """Fill the storage with one rollout -> stats of this rollout."""
+        torch.set_num_threads(1)
+        s, gamma = self.storage, self.cfg["gamma"]
+        reward_clip = self.cfg["reward_clip"]
+        zero_logp = self.replay_cfg["logp"] == "zero"
+        finished = []  # live episodes that ended in this rollout
+        live_before, replayed_before = self.live_steps, self.replayed_steps
+        for t in range(s.n_steps):
+            replaying = np.array([p is not None for p in self.playback])
+            s.obs[t] = torch.from_numpy(self.current_obs())
+            logits, value, value_int = self.model(s.obs[t])
+            dist = Categorical(logits=logits)
+            actions = dist.sample()
+            if replaying.any():
+                idx = np.flatnonzero(replaying)
+                actions[torch.from_numpy(idx).to(actions.device)] = torch.tensor(
+                    [self.playback[i].action() for i in idx], device=actions.device)
+            logp = dist.log_prob(actions)
+            if zero_logp and replaying.any():  # PPO+D: the demonstrator's action had probability 1
+                logp[torch.from_numpy(replaying).to(logp.device)] = 0.0
+            s.actions[t], s.logprobs[t], s.values[t] = actions.cpu(), logp.cpu(), value.cpu()
+            s.replayed[t] = torch.from_numpy(replaying)
+            if value_int is not None:
+                s.values_int[t] = value_int.cpu()
+
+            actions_np = s.actions[t].numpy()
+            rewards, ends = np.zeros(self.num_envs, np.float32), np.zeros(self.num_envs, np.float32)
+            truncated_finals: list[tuple[int, np.ndarray]] = []
+            next_obs_for_rnd = [None] * self.num_envs
+            for i in range(self.num_envs):
+                if replaying[i]:
+                    reward, ended, truncated, final_obs = self.playback[i].step()
+                    self.replayed_steps += 1
+                    next_obs_for_rnd[i] = final_obs if ended else self.playback[i].obs()
+                else:
+                    step = self.envs.step(i, int(actions_np[i]))
+                    reward, ended, truncated, final_obs = step.reward, step.ended, step.truncated, step.final_obs
+                    self.live_steps += 1
+                    self.live_obs[i] = step.obs
+                    next_obs_for_rnd[i] = final_obs if ended else step.obs
+                    self.episode_return[i] += reward
+                    self.episode_length[i] += 1
+                    if self.recorders is not None:
+                        self.recorders[i].step(int(actions_np[i]), reward, final_obs if ended else step.obs)
+                    if ended:
+                        finished.append(self._finish_live_episode(i, step))
+                rewards[i] = reward if reward_clip is None else np.clip(reward, -reward_clip, reward_clip)
+                ends[i] = float(ended)
+                if truncated:
+                    truncated_finals.append((i, final_obs))
+                if ended:
+                    self._begin_episode(i)
+            if truncated_finals:  # cut by the time limit, not terminal: bootstrap from the final obs
+                idx = [i for i, _ in truncated_finals]
+                _, final_values, _ = self.model(torch.from_numpy(np.stack([o for _, o in truncated_finals])))
+                rewards[idx] += gamma * final_values.cpu().numpy()
+            s.rewards[t] = torch.from_numpy(rewards)
+            s.ends[t] = torch.from_numpy(ends)
+            if self.rnd is not None:
+                s.next_frames[t] = torch.from_numpy(self._last_frame(np.stack(next_obs_for_rnd)))
+
+        _, self.next_value, next_value_int = self.model(torch.from_numpy(self.current_obs()))
+        self.next_value = self.next_value.cpu()
+        self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
+        stats = {}
+        torch.set_num_threads(self.update_threads)
+        if self.rnd is not None:
+            stats["intrinsic_reward"] = self._intrinsic_rewards()
+        replayed = self.replayed_steps - replayed_before
+        stats.update(live_steps=self.live_steps - live_before, replayed_steps=replayed,
+                     replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished)
+        return stats
+
+    def _finish_live_episode(self, i: int, step) -> dict:
+        """Book-keeping when slot i's live episode ends; offers it to the imitation buffer."""
+        info = step.info
+        episode = {"return": float(self.episode_return[i]), "length": int(self.episode_length[i]),
+                   "success": bool(info["success"]) if "success" in info else None,
+                   "passed": info.get("passed"), "arena_index": info.get("arena_index")}
+        self.episodes += 1
+        self.episode_return[i] = 0.0
+        self.episode_length[i] = 0
+        if self.recorders is not None:
+            self.buffer.add(self.recorders[i].finish(terminated=step.terminated))
+        return episode
+
+    def _intrinsic_rewards(self) -> float:
+        """RND's rewards for the rollout's next observations (live and replayed alike,
+        from the current predictor), normalised; then update its obs statistics."""
+        s = self.storage
+        frames = s.next_frames.reshape((-1,) + tuple(s.next_frames.shape[2:]))
+        raw = torch.cat([self.rnd.intrinsic_reward(chunk.to(self.device)).cpu() for chunk in frames.split(1024)])
+        raw = raw.reshape(s.n_steps, self.num_envs)
+        s.rewards_int.copy_(torch.from_numpy(self.reward_normalizer.normalize(raw.numpy())))
+        for chunk in frames.split(1024):
+            self.rnd.update_obs_stats(chunk.to(self.device))
+        return float(raw.mean())
+
+    # ------------------------------------------------------------------ 2. advantages
+
+    def compute_advantages(self) -> None:
+        s = self.storage
+        adv, s.returns = compute_gae(s.rewards, s.values, s.ends, self.next_value,
+                                     self.cfg["gamma"], self.cfg["gae_lambda"])
+        if self.rnd is not None:  # intrinsic returns ignore episode ends (Burda et al.)
+            adv_int, s.returns_int = compute_gae(s.rewards_int, s.values_int, torch.zeros_like(s.ends),
+                                                 self.next_value_int, self.rnd_cfg["gamma_int"],
+                                                 self.cfg["gae_lambda"])
+            adv = self.rnd_cfg["ext_coef"] * adv + self.rnd_cfg["int_coef"] * adv_int
+        s.advantages = adv
+
+    # ------------------------------------------------------------------ 3. update
+
+    def set_learning_rate(self, lr: float) -> None:
+        for group in self.optimizer.param_groups:
+            group["lr"] = lr
+
+    def update(self) -> dict[str, float]:
+        """Epochs x minibatches of PPO on the stored rollout -> mean loss statistics."""
+        cfg = self.cfg
+        batch = self.storage.flat(self.device)
+        n = batch["actions"].shape[0]
+        if cfg["minibatches"] > n:
+            raise ValueError(f"ppo.minibatches={cfg['minibatches']} exceeds the batch of {n} samples")
+        torch.set_num_threads(self.update_threads)
+        self.model.train()
+        totals: dict[str, float] = {}
+        updates = 0
+        for _ in range(cfg["epochs"]):
+            for idx in torch.randperm(n, device=self.device).tensor_split(cfg["minibatches"]):
+                logits, new_values, new_values_int = self.model(batch["obs"][idx])
+                dist = Categorical(logits=logits)
+                loss, stats = ppo_loss(
+                    dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
+                    dist.entropy(), new_values, batch["values"][idx], batch["returns"][idx],
+                    clip=cfg["clip"], value_clip=cfg["value_clip"], vf_coef=cfg["vf_coef"],
+                    ent_coef=cfg["ent_coef"], norm_adv=cfg["norm_adv"])
+                if self.rnd is not None:
+                    value_loss_int = clipped_value_loss(new_values_int, batch["values_int"][idx],
+                                                        batch["returns_int"][idx], cfg["value_clip"])
+                    rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg["update_proportion"])
+                    loss = loss + cfg["vf_coef"] * value_loss_int + rnd_loss
+                    stats["value_loss_int"], stats["rnd_loss"] = value_loss_int.detach(), rnd_loss.detach()
+                self.optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                stats["grad_norm"] = torch.nn.utils.clip_grad_norm_(self.params, cfg["max_grad_norm"])
+                self.optimizer.step()
+                stats["loss"] = loss.detach()
+                for key, value in stats.items():
+                    totals[key] = totals.get(key, 0.0) + float(value)
+                updates += 1
+        self.model.eval()
+        self.iteration += 1
+        out = {key: value / updates for key, value in totals.items()}
+        out["explained_variance"] = explained_variance(self.storage.values.flatten(), self.storage.returns.flatten())
+        return out
+
+    # ------------------------------------------------------------------ checkpoints
+
+    def state_dict(self) -> dict:
+        """Everything needed to continue training, as tensors and plain Python
+        (loadable with ``torch.load(weights_only=True)``)."""
+        state = {
+            "model": self.model.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "counters": {"live_steps": self.live_steps, "replayed_steps": self.replayed_steps,
+                         "episodes": self.episodes, "iteration": self.iteration},
+            "numpy_rng": self.rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+        }
+        if self.buffer is not None:
+            state["buffer"] = self.buffer.state_dict()
+        if self.rnd is not None:
+            state["rnd"] = self.rnd.state_dict()
+            normalizer = self.reward_normalizer.state_dict()
+            normalizer["discounted_return"] = torch.from_numpy(normalizer["discounted_return"])
+            state["reward_normalizer"] = normalizer
+        return state
+
+    def load_state_dict(self, state: dict) -> None:
+        self.model.load_state_dict(state["model"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        for key, value in state["counters"].items():
+            setattr(self, key, int(value))
+        self.rng.bit_generator.state = state["numpy_rng"]
+        torch.set_rng_state(state["torch_rng"])
+        if self.buffer is not None:
+            self.buffer.load_state_dict(state["buffer"])
+        if self.rnd is not None:
+            self.rnd.load_state_dict(state["rnd"])
+            normalizer = dict(state["reward_normalizer"])
+            normalizer["discounted_return"] = normalizer["discounted_return"].numpy()
+            self.reward_normalizer.load_state_dict(normalizer)
+
+    def close(self) -> None:
+        self.envs.close()

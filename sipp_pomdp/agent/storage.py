@@ -1,0 +1,43 @@
+"""Rollout storage: one PPO batch, T steps x N env slots, observations in uint8."""
+
+from __future__ import annotations
+
+import torch
+
+
+class RolloutStorage:
+    """Tensors indexed [t, slot]. ``ends[t, i]`` says transition t of slot i
+    ended its episode (terminated or cut by the time limit); ``replayed``
+    marks steps REPLAY played back from the imitation buffer."""
+
+    def __init__(self, n_steps: int, num_envs: int, obs_shape: tuple[int, ...],
+                 rnd_frame_shape: tuple[int, ...] | None = None):
+        shape = (n_steps, num_envs)
+        self.n_steps, self.num_envs = n_steps, num_envs
+        self.obs = torch.zeros(shape + tuple(obs_shape), dtype=torch.uint8)
+        self.actions = torch.zeros(shape, dtype=torch.int64)
+        self.logprobs = torch.zeros(shape)
+        self.values = torch.zeros(shape)
+        self.rewards = torch.zeros(shape)          # extrinsic, time-limit bootstrap folded in
+        self.ends = torch.zeros(shape)
+        self.replayed = torch.zeros(shape, dtype=torch.bool)
+        self.advantages = torch.zeros(shape)
+        self.returns = torch.zeros(shape)
+        self.intrinsic = rnd_frame_shape is not None
+        if self.intrinsic:
+            self.next_frames = torch.zeros(shape + tuple(rnd_frame_shape), dtype=torch.uint8)  # RND's input
+            self.values_int = torch.zeros(shape)
+            self.rewards_int = torch.zeros(shape)
+            self.returns_int = torch.zeros(shape)
+
+    FLAT_FIELDS = ("obs", "actions", "logprobs", "values", "advantages", "returns")
+    FLAT_FIELDS_INT = ("next_frames", "values_int", "returns_int")
+
+    def flat(self, device: torch.device | str = "cpu") -> dict[str, torch.Tensor]:
+        """The batch with [t, slot] merged into one sample axis, on ``device``."""
+        names = self.FLAT_FIELDS + (self.FLAT_FIELDS_INT if self.intrinsic else ())
+        out = {}
+        for name in names:
+            x = getattr(self, name)
+            out[name] = x.reshape((-1,) + tuple(x.shape[2:])).to(device)
+        return out

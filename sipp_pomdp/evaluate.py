@@ -1,0 +1,159 @@
+"""`sipp-pomdp evaluate RUN_DIR|CHECKPOINT`: success rate on fixed seeds.
+
+Episode k starts from reset seed ``2**31 + k`` (training seeds lie below
+2**31, so evaluation never replays a training start), and its actions are
+sampled from a generator seeded by the same number, so the same checkpoint
+and episode count always give the same figure, however many envs run side by
+side. The success rate comes with a 95% Wilson score interval; on Atari the
+mean raw score with a normal-approximation 95% interval. For arena files with
+a pass mark, the pass rate per arena.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+Z95 = 1.959963984540054
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("source", metavar="RUN_DIR|CHECKPOINT", help="a run directory or a checkpoint (.pt)")
+    parser.add_argument("--episodes", type=int, default=100, help="episodes to play (default 100)")
+    parser.add_argument("--num-envs", type=int, default=8, help="envs played side by side (default 8)")
+    env = parser.add_mutually_exclusive_group()
+    env.add_argument("--task", help="evaluate on this task instead of the one trained on")
+    env.add_argument("--arena", metavar="FILE", help="evaluate on this arena file instead")
+    parser.add_argument("--deterministic", action="store_true", help="take the most probable action")
+    parser.add_argument("--device", default="cpu", help="torch device (default cpu)")
+    parser.add_argument("--output", metavar="FILE.json", help="also write the results as JSON here")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sipp_pomdp.agent import load_policy
+
+    if args.episodes < 1 or args.num_envs < 1:
+        print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
+        return 2
+    try:
+        policy, config = load_policy(args.source, device=args.device)
+    except (FileNotFoundError, ValueError) as exc:
+        print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
+        return 2
+    env_config = dict(config["env"])
+    if args.task or args.arena:
+        if env_config["kind"] != "arena":
+            print("sipp-pomdp evaluate: error: --task/--arena only for agents trained on arenas", file=sys.stderr)
+            return 2
+        env_config["name"] = args.task or str(Path(args.arena).resolve())
+    result = evaluate(policy, env_config, args.episodes, args.num_envs, args.deterministic)
+    print(format_result(result, args.source))
+    if args.output:
+        from sipp_pomdp.agent.checkpoint import atomic_write_text
+
+        atomic_write_text(Path(args.output), json.dumps(result, indent=2) + "\n")
+    return 0
+
+
+def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """Wilson score interval for a binomial proportion (good at 0% and 100% too)."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = successes / n
+    denom = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, deterministic: bool = False) -> dict:
+    """Play ``episodes`` episodes with the fixed evaluation seeds -> results and summary."""
+    import numpy as np
+
+    from sipp_pomdp.agent.environments import evaluation_seeds, make_env_fns
+
+    seeds = evaluation_seeds(episodes)
+    envs = [fn() for fn in make_env_fns(env_config, min(num_envs, episodes))]
+    results: list[dict | None] = [None] * episodes
+    slot_episode = [-1] * len(envs)
+    obs = [None] * len(envs)
+    rngs = [None] * len(envs)
+    returns = np.zeros(len(envs))
+    lengths = np.zeros(len(envs), dtype=np.int64)
+    next_episode = 0
+
+    def begin(i: int) -> None:
+        nonlocal next_episode
+        slot_episode[i] = next_episode
+        if next_episode < episodes:
+            obs[i], _ = envs[i].reset(seed=seeds[next_episode])
+            rngs[i] = np.random.default_rng(seeds[next_episode])
+            returns[i], lengths[i] = 0.0, 0
+        next_episode += 1
+
+    try:
+        for i in range(len(envs)):
+            begin(i)
+        while any(k < episodes for k in slot_episode):
+            active = [i for i, k in enumerate(slot_episode) if k < episodes]
+            actions = policy.act(np.stack([obs[i] for i in active]), deterministic=deterministic,
+                                 rngs=[rngs[i] for i in active])
+            for i, action in zip(active, actions):
+                obs[i], reward, terminated, truncated, info = envs[i].step(int(action))
+                returns[i] += reward
+                lengths[i] += 1
+                if terminated or truncated:
+                    results[slot_episode[i]] = {
+                        "seed": seeds[slot_episode[i]], "return": float(returns[i]), "length": int(lengths[i]),
+                        "success": bool(info["success"]) if "success" in info else None,
+                        "passed": None if info.get("passed") is None else bool(info["passed"]),
+                        "arena_index": None if info.get("arena_index") is None else int(info["arena_index"]),
+                    }
+                    begin(i)
+    finally:
+        for env in envs:
+            env.close()
+    return summarize(results, env_config, deterministic)
+
+
+def summarize(results: list[dict], env_config: dict, deterministic: bool) -> dict:
+    import numpy as np
+
+    n = len(results)
+    summary = {"env": env_config["name"], "episodes": n, "deterministic": deterministic,
+               "seeds": [results[0]["seed"], results[-1]["seed"]]}
+    rets = np.array([r["return"] for r in results])
+    summary["mean_return"] = float(rets.mean())
+    half = Z95 * rets.std(ddof=1) / math.sqrt(n) if n > 1 else float("nan")
+    summary["return_ci95"] = [float(rets.mean() - half), float(rets.mean() + half)]
+    if all(r["success"] is not None for r in results):
+        wins = sum(r["success"] for r in results)
+        summary["success_rate"] = wins / n
+        summary["success_ci95"] = list(wilson_interval(wins, n))
+    passed = [r for r in results if r["passed"] is not None]
+    if passed:
+        per_arena = {}
+        for r in passed:
+            entry = per_arena.setdefault(r["arena_index"], {"episodes": 0, "passed": 0})
+            entry["episodes"] += 1
+            entry["passed"] += int(r["passed"])
+        summary["pass_by_arena"] = {str(k): {**v, "pass_rate": v["passed"] / v["episodes"]}
+                                    for k, v in sorted(per_arena.items(), key=lambda kv: (kv[0] is None, kv[0]))}
+    return {"summary": summary, "episodes": results}
+
+
+def format_result(result: dict, source) -> str:
+    s = result["summary"]
+    lines = [f"{source} on {s['env']}: {s['episodes']} episodes, seeds {s['seeds'][0]}..{s['seeds'][1]}"
+             f"{' (deterministic)' if s['deterministic'] else ''}"]
+    if "success_rate" in s:
+        lo, hi = s["success_ci95"]
+        lines.append(f"success rate {s['success_rate']:.3f}  (95% Wilson CI {lo:.3f}-{hi:.3f})")
+    lo, hi = s["return_ci95"]
+    lines.append(f"mean return {s['mean_return']:.3f}  (95% CI {lo:.3f}-{hi:.3f})")
+    for arena, v in s.get("pass_by_arena", {}).items():
+        lines.append(f"arena {arena}: passed {v['passed']}/{v['episodes']} ({v['pass_rate']:.2f})")
+    return "\n".join(lines)

@@ -1,0 +1,343 @@
+"""`sipp-pomdp train`: a preset and an env -> a run directory.
+
+    RUN/config.yaml            the fully resolved config
+    RUN/metrics.csv            one row per logging interval (x-axis: live_steps)
+    RUN/tb/                    TensorBoard events of the same numbers
+    RUN/checkpoints/step_*.pt  the network every train.checkpoint_every live steps
+    RUN/checkpoints/latest.pt  the full training state of the newest checkpoint
+    RUN/final.pt               the trained network
+    RUN/videos/                episodes recorded with --video-every
+
+A run killed at any moment (even SIGKILL) continues with --resume RUN: the
+training state comes back from latest.pt, rows of metrics.csv (and
+TensorBoard events) written after it are dropped and written again, and the
+envs start fresh episodes from new seeds (an env's mid-episode state is not
+saved).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import sys
+import time
+from pathlib import Path
+
+BASE_COLUMNS = [
+    "live_steps", "replayed_steps", "iteration", "episodes", "new_episodes", "success_rate", "episode_return",
+    "episode_length", "sps", "replay_fraction", "buffer_size", "buffer_min_return", "lr", "loss", "policy_loss",
+    "value_loss", "entropy", "approx_kl", "clip_fraction", "grad_norm", "explained_variance", "wall_time",
+]
+RND_COLUMNS = ["intrinsic_reward", "value_loss_int", "rnd_loss"]
+DEFAULT_AGENT = "sipp_replay"
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    env = parser.add_mutually_exclusive_group()
+    env.add_argument("--task", help="one of the five SIPP tasks, e.g. goal, goal_tunnel")
+    env.add_argument("--arena", metavar="FILE", help="an Animal-AI arena YAML file")
+    env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
+    parser.add_argument("--agent", help=f"preset name in agents/ or a preset file (default {DEFAULT_AGENT})")
+    parser.add_argument("--seed", type=int, help="run seed (default 0)")
+    parser.add_argument("--steps", type=int, help="live env steps to train for (default: the preset's total_steps)")
+    parser.add_argument("--num-envs", type=int, help="env slots (default: the preset's num_envs)")
+    parser.add_argument("--device", default="cpu", help="torch device, e.g. cpu or cuda (default cpu)")
+    parser.add_argument("--run-dir", help="where to write the run (default runs/TASK-AGENT-seedN)")
+    parser.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its last checkpoint")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override any config field, e.g. --set ppo.lr=3e-4 (repeatable)")
+    parser.add_argument("--video-every", type=int, default=0, metavar="N",
+                        help="record an episode video into RUN/videos every N live steps (0 = never)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sipp_pomdp.agent.config import ConfigError
+
+    try:
+        config, run_dir, resume = _config_from_args(args)
+        train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
+              video_every=args.video_every)
+    except (ConfigError, RunDirError) as exc:
+        print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+class RunDirError(RuntimeError):
+    """A run directory that cannot be started or resumed as asked."""
+
+
+def _env_from_args(args) -> tuple[str, str] | None:
+    if args.task:
+        return "arena", args.task
+    if args.arena:
+        path = Path(args.arena)
+        if not path.is_file():
+            raise RunDirError(f"arena file {args.arena} does not exist")
+        return "arena", str(path.resolve())
+    if args.atari:
+        return "atari", args.atari
+    return None
+
+
+def _config_from_args(args) -> tuple[dict, Path, bool]:
+    from sipp_pomdp.agent.config import config_diff, override_key, resolve_config
+
+    env = _env_from_args(args)
+    if args.resume:
+        run_dir = Path(args.resume)
+        stored = read_run_config(run_dir)
+        given = [env, args.agent, args.seed, args.steps, args.num_envs, args.set or None]
+        if any(g is not None for g in given):
+            kind, name = env or (stored["env"]["kind"], stored["env"]["name"])
+            asked = resolve_config(args.agent or stored["agent"]["name"], kind, name,
+                                   stored["seed"] if args.seed is None else args.seed,
+                                   args.steps or stored["total_steps"], args.num_envs or stored["num_envs"],
+                                   args.set)
+            diff = config_diff(stored, asked)
+            if diff:
+                raise RunDirError(f"{run_dir} was trained with a different config, refusing to resume:\n  "
+                                  + "\n  ".join(diff) + "\nstart a new run directory for a new config")
+        return stored, run_dir, True
+    if env is None:
+        raise RunDirError("say what to train on: --task NAME, --arena FILE or --atari GAME (or --resume RUN_DIR)")
+    agent = args.agent or DEFAULT_AGENT
+    seed = 0 if args.seed is None else args.seed
+    config = resolve_config(agent, env[0], env[1], seed, args.steps, args.num_envs, args.set)
+    if args.run_dir:
+        run_dir = Path(args.run_dir)
+    else:
+        run_dir = Path("runs") / f"{override_key(*env)}-{config['agent']['name']}-seed{seed}"
+    return config, run_dir, False
+
+
+def read_run_config(run_dir: Path) -> dict:
+    import yaml
+
+    path = Path(run_dir) / "config.yaml"
+    if not path.is_file():
+        raise RunDirError(f"{run_dir} is not a run directory (no config.yaml)")
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+# --------------------------------------------------------------------------- run directory
+
+
+def _prepare_new_run_dir(run_dir: Path, config: dict) -> None:
+    from sipp_pomdp.agent.checkpoint import atomic_write_text
+    from sipp_pomdp.agent.config import dump
+
+    if run_dir.exists() and any(run_dir.iterdir()):
+        hint = " (continue it with --resume)" if (run_dir / "config.yaml").exists() else ""
+        raise RunDirError(f"run directory {run_dir} already exists and is not empty{hint}")
+    (run_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
+    (run_dir / "videos").mkdir(exist_ok=True)
+    atomic_write_text(run_dir / "config.yaml", dump(config))
+
+
+def _truncate_metrics(path: Path, columns: list[str], live_steps: int) -> None:
+    """Keep the complete rows up to the checkpoint's live step; drop the rest
+    (rows written after the checkpoint, or one cut short by a kill)."""
+    from sipp_pomdp.agent.checkpoint import atomic_write_text
+
+    rows = []
+    if path.exists():
+        with open(path, newline="") as f:
+            reader = csv.reader(f)
+            header = next(reader, None)
+            if header is not None and header != columns:
+                raise RunDirError(f"{path} has columns {header}, expected {columns}")
+            for row in reader:
+                if len(row) != len(columns):
+                    continue
+                try:
+                    if int(row[0]) <= live_steps:
+                        rows.append(row)
+                except ValueError:
+                    continue
+    lines = [",".join(columns)] + [",".join(r) for r in rows]
+    atomic_write_text(path, "\n".join(lines) + "\n")
+
+
+class MetricsLog:
+    """metrics.csv (appended and fsynced row by row) and TensorBoard, same numbers."""
+
+    def __init__(self, run_dir: Path, columns: list[str], purge_after: int | None):
+        from torch.utils.tensorboard import SummaryWriter
+
+        self.columns = columns
+        path = run_dir / "metrics.csv"
+        if not path.exists():
+            _truncate_metrics(path, columns, -1)  # header only
+        self.file = open(path, "a", newline="")
+        self.tb = SummaryWriter(str(run_dir / "tb"), purge_step=None if purge_after is None else purge_after + 1)
+
+    def write(self, row: dict) -> None:
+        unknown = set(row) - set(self.columns)
+        if unknown:
+            raise KeyError(f"metrics not in the columns: {sorted(unknown)}")
+        self.file.write(",".join(_fmt(row.get(c)) for c in self.columns) + "\n")
+        self.file.flush()
+        os.fsync(self.file.fileno())
+        for key, value in row.items():
+            if key != "live_steps" and isinstance(value, (int, float)) and value == value:
+                self.tb.add_scalar(f"train/{key}", value, row["live_steps"])
+        self.tb.flush()
+
+    def close(self) -> None:
+        self.file.close()
+        self.tb.close()
+
+
+def _fmt(value) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return "" if value != value else f"{value:.6g}"
+    return str(value)
+
+
+# --------------------------------------------------------------------------- the loop
+
+
+def _checkpoint(ppo, config: dict, run_dir: Path, extra: dict, periodic: bool) -> None:
+    from sipp_pomdp.agent import checkpoint
+
+    meta = {"format": checkpoint.FORMAT, "config": config, "obs_shape": list(ppo.obs_shape),
+            "num_actions": ppo.model.num_actions, "intrinsic_value": ppo.rnd is not None,
+            "live_steps": ppo.live_steps, **extra}
+    if periodic:
+        checkpoint.save({**meta, "kind": "model", "model": ppo.model.state_dict()},
+                        run_dir / "checkpoints" / f"step_{ppo.live_steps:09d}.pt")
+    checkpoint.save({**meta, "kind": "training_state", "ppo": ppo.state_dict()},
+                    run_dir / "checkpoints" / "latest.pt")
+
+
+def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int):
+    """sipp_pomdp.video.TrainingVideos for --video-every, or None if the module is missing."""
+    import importlib.util
+
+    if importlib.util.find_spec("sipp_pomdp.video") is None:
+        print("sipp-pomdp train: --video-every ignored: sipp_pomdp.video is not installed", file=sys.stderr)
+        return None
+    from sipp_pomdp.agent.environments import EVAL_SEED_BASE
+    from sipp_pomdp.video import TrainingVideos
+
+    videos = TrainingVideos(run_dir, config, every, seed=EVAL_SEED_BASE)
+    videos.next_step = (live_steps // every + 1) * every  # a resumed run does not redo earlier videos
+    return videos
+
+
+def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, progress: bool = True,
+          video_every: int = 0) -> dict:
+    """Train until ``config['total_steps']`` live steps; returns the last metrics row."""
+    import numpy as np
+    import torch
+    from tqdm import tqdm
+
+    from sipp_pomdp.agent import checkpoint
+    from sipp_pomdp.agent.config import config_diff
+    from sipp_pomdp.agent.environments import make_env_fns, training_seeds
+    from sipp_pomdp.agent.ppo import PPO
+
+    run_dir = Path(run_dir)
+    tcfg, ppo_cfg = config["train"], config["agent"]["ppo"]
+    if device.startswith("cuda") and not torch.cuda.is_available():
+        raise RunDirError(f"--device {device}: CUDA is not available here")
+
+    state = None
+    if resume:
+        stored = read_run_config(run_dir)
+        state = checkpoint.load(run_dir / "checkpoints" / "latest.pt")
+        diff = config_diff(stored, state["config"]) or config_diff(stored, config)
+        if diff:
+            raise RunDirError(f"{run_dir}: the checkpoint's config differs from config.yaml:\n  " + "\n  ".join(diff))
+        for stray in (run_dir / "checkpoints").glob(".*.tmp*"):  # a checkpoint cut short by a kill
+            stray.unlink()
+    else:
+        _prepare_new_run_dir(run_dir, config)
+        torch.manual_seed(config["seed"])
+
+    ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
+              update_threads=tcfg["torch_threads"] or os.cpu_count() or 1)
+    restarts, wall_time = 0, 0.0
+    if state is not None:
+        ppo.load_state_dict(state["ppo"])
+        restarts, wall_time = state["restarts"] + 1, state["wall_time"]
+    columns = BASE_COLUMNS + (RND_COLUMNS if ppo.rnd is not None else [])
+    if state is not None:
+        _truncate_metrics(run_dir / "metrics.csv", columns, ppo.live_steps)
+    ppo.start(training_seeds(config["seed"], config["num_envs"], restarts), rnd_warm_up=state is None)
+    log = MetricsLog(run_dir, columns, purge_after=ppo.live_steps if state is not None else None)
+    if state is None:  # so that a run killed before its first periodic checkpoint can resume
+        _checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=False)
+
+    videos = _training_videos(run_dir, config, video_every, ppo.live_steps) if video_every else None
+    total = config["total_steps"]
+    next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]
+    bar = tqdm(total=total, initial=min(ppo.live_steps, total), unit="step", disable=not progress,
+               dynamic_ncols=True, desc=run_dir.name)
+    finished, row = [], {}
+    interval_start, interval_steps, interval_wall = time.perf_counter(), 0, 0.0
+    replay_fractions = []
+    try:
+        while ppo.live_steps < total:
+            lr = ppo_cfg["lr"] * (max(0.0, 1.0 - ppo.live_steps / total) if ppo_cfg["anneal_lr"] else 1.0)
+            ppo.set_learning_rate(lr)
+
+            rollout = ppo.collect()           # 1. collect (live and replayed steps)
+            ppo.compute_advantages()          # 2. advantages (GAE)
+            losses = ppo.update()             # 3. PPO update
+
+            finished += rollout["finished"]
+            replay_fractions.append(rollout["replay_fraction"])
+            interval_steps += rollout["live_steps"]
+            bar.update(min(ppo.live_steps, total) - bar.n)
+            if ppo.iteration % tcfg["log_every"] and ppo.live_steps < total:
+                continue
+            now = time.perf_counter()
+            interval_wall = now - interval_start
+            wall_time += interval_wall
+            successes = [e["success"] for e in finished if e["success"] is not None]
+            buffer_returns = ppo.buffer.returns() if ppo.buffer is not None else []
+            row = {
+                "live_steps": ppo.live_steps, "replayed_steps": ppo.replayed_steps, "iteration": ppo.iteration,
+                "episodes": ppo.episodes, "new_episodes": len(finished),
+                "success_rate": float(np.mean(successes)) if successes else None,
+                "episode_return": float(np.mean([e["return"] for e in finished])) if finished else None,
+                "episode_length": float(np.mean([e["length"] for e in finished])) if finished else None,
+                "sps": interval_steps / interval_wall if interval_wall > 0 else None,
+                "replay_fraction": float(np.mean(replay_fractions)),
+                "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
+                "lr": lr, "wall_time": wall_time,
+                **{k: losses[k] for k in columns if k in losses},
+            }
+            if "intrinsic_reward" in rollout:
+                row["intrinsic_reward"] = rollout["intrinsic_reward"]
+            log.write(row)
+            bar.set_postfix(sps=f"{row['sps']:.0f}", success="-" if row["success_rate"] is None
+                            else f"{row['success_rate']:.2f}",
+                            buffer=f"{len(buffer_returns)}/{ppo.buffer.capacity}" if ppo.buffer is not None else "-")
+            finished, replay_fractions, interval_steps = [], [], 0
+            if ppo.live_steps >= next_checkpoint or ppo.live_steps >= total:
+                _checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=True)
+                next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]
+            if videos is not None and videos.due(ppo.live_steps):
+                from sipp_pomdp.agent.networks import Policy
+
+                videos.maybe_record(Policy(ppo.model), ppo.live_steps)
+            interval_start = time.perf_counter()
+    finally:
+        bar.close()
+        log.close()
+        ppo.close()
+        if videos is not None:
+            videos.close()
+    checkpoint.save({"format": checkpoint.FORMAT, "kind": "model", "config": config,
+                     "obs_shape": list(ppo.obs_shape), "num_actions": ppo.model.num_actions,
+                     "intrinsic_value": ppo.rnd is not None, "live_steps": ppo.live_steps,
+                     "model": ppo.model.state_dict()}, run_dir / "final.pt")
+    return row
