@@ -6,8 +6,8 @@ video frame:
 
 - arenas: the agent's first-person frame, scaled up with nearest-neighbour
   (so the pixels shown are the pixels the agent saw), beside the overhead
-  view of the arena with the agent's trail (white line, current position a
-  filled dot) and the goal (a magenta ring); under them a line of text:
+  view of the arena with the agent's trail (orange line; the agent a white
+  dot with a black heading tick) and the goal (a yellow ring); under them a line of text:
   episode, step, reward so far, success.
 - Atari: the game screen (full colour, 210x160, scaled up) with the score.
 
@@ -33,10 +33,11 @@ from pathlib import Path
 
 import numpy as np
 
-FRAME_STACK = 4  # as the vector envs stack frames (contract)
-TRAIL_COLOR = (255, 255, 255)
+FRAME_STACK = 4  # as the vector envs stack frames, unless a run's config says otherwise
+TRAIL_COLOR = (255, 90, 0)
 AGENT_COLOR = (255, 255, 255)
-GOAL_COLOR = (255, 0, 255)
+OUTLINE_COLOR = (0, 0, 0)
+GOAL_COLOR = (255, 220, 0)
 TEXT_COLOR = (235, 235, 235)
 BAR_COLOR = (24, 24, 24)
 DEFAULT_ARENA_FPS = 25
@@ -87,8 +88,12 @@ def text_bar(text: str, width: int, height: int = 28) -> np.ndarray:
     return bar
 
 
-def draw_overhead(overhead: np.ndarray, trail: list[tuple[int, int]], goal: tuple[int, int] | None) -> np.ndarray:
-    """The overhead view with the agent's trail, its current position, and the goal marked."""
+def draw_overhead(overhead: np.ndarray, trail: list[tuple[int, int]], goal: tuple[int, int] | None,
+                  heading: float | None = None) -> np.ndarray:
+    """The overhead view with the agent's trail, its current position and heading, and the goal marked.
+
+    ``heading``: degrees clockwise from up (+z in arena files), as ``agent_rotation``.
+    """
     import cv2
 
     image = np.ascontiguousarray(overhead.copy())
@@ -100,15 +105,22 @@ def draw_overhead(overhead: np.ndarray, trail: list[tuple[int, int]], goal: tupl
         points = np.array(trail, dtype=np.int32).reshape(-1, 1, 2)
         cv2.polylines(image, [points], False, TRAIL_COLOR, max(1, size // 200), cv2.LINE_AA)
     if trail:
-        cv2.circle(image, tuple(int(v) for v in trail[-1]), radius, AGENT_COLOR, -1, cv2.LINE_AA)
+        centre = tuple(int(v) for v in trail[-1])
+        if heading is not None:
+            a = np.radians(heading)
+            tip = (int(round(centre[0] + 3 * radius * np.sin(a))), int(round(centre[1] - 3 * radius * np.cos(a))))
+            cv2.line(image, centre, tip, OUTLINE_COLOR, max(1, size // 160), cv2.LINE_AA)
+        cv2.circle(image, centre, radius, AGENT_COLOR, -1, cv2.LINE_AA)
+        cv2.circle(image, centre, radius, OUTLINE_COLOR, 1, cv2.LINE_AA)
     return image
 
 
 def compose_arena_frame(first_person: np.ndarray, overhead: np.ndarray, text: str, scale: int = 4,
-                        trail: list[tuple[int, int]] = (), goal: tuple[int, int] | None = None) -> np.ndarray:
+                        trail: list[tuple[int, int]] = (), goal: tuple[int, int] | None = None,
+                        heading: float | None = None) -> np.ndarray:
     """[first-person x scale | overhead with trail and goal] over a text line; even-sized uint8 RGB."""
     left = upscale_nearest(first_person, scale)
-    right = draw_overhead(overhead, list(trail), goal)
+    right = draw_overhead(overhead, list(trail), goal, heading)
     height = max(left.shape[0], right.shape[0])
     top = np.hstack([pad_to(left, height, left.shape[1]), pad_to(right, height, right.shape[1])])
     return pad_even(np.vstack([top, text_bar(text, top.shape[1], bar_height(top.shape[1]))]))
@@ -193,13 +205,15 @@ class EnvSpec:
     kind: str
     name: str
     kwargs: tuple = ()  # (key, value) pairs for make_env
+    frame_stack: int = FRAME_STACK
 
     @classmethod
     def from_config(cls, config: dict) -> "EnvSpec":
-        """The env of a run's config.yaml (`env: {kind, name, ...}`)."""
+        """The env of a run's config.yaml (`env: {kind, name, frame_skip, ..., frame_stack}`)."""
         env = config["env"]
         kwargs = tuple((k, env[k]) for k in ENV_KWARGS if env.get(k) is not None) if env["kind"] == "arena" else ()
-        return cls(kind=env["kind"], name=str(env["name"]), kwargs=kwargs)
+        return cls(kind=env["kind"], name=str(env["name"]), kwargs=kwargs,
+                   frame_stack=int(env.get("frame_stack") or FRAME_STACK))
 
     @property
     def label(self) -> str:
@@ -225,7 +239,7 @@ def make_recording_env(spec: EnvSpec):
         from sipp_pomdp.envs import make_env
 
         env = make_env(spec.name, **dict(spec.kwargs))
-        return FrameStackObservation(env, FRAME_STACK, padding_type="reset")
+        return FrameStackObservation(env, spec.frame_stack, padding_type="reset")
     if spec.kind == "atari":
         env = make_atari_recording_env(spec.name)
         max_steps = dict(spec.kwargs).get("max_steps")
@@ -239,10 +253,10 @@ def make_recording_env(spec: EnvSpec):
 
 def make_atari_recording_env(game: str):
     """One Atari env under the training protocol (sticky actions, frame-skip 4,
-    84x84 gray stack of 4): the Gymnasium-backend env of sipp_pomdp.atari."""
-    from sipp_pomdp import atari
+    84x84 gray stack of 4), frame for frame one env of the training vector env."""
+    from sipp_pomdp.atari import make_atari_env
 
-    return atari._make_single_env(atari.rom_id(game), atari.MACHADO_PROTOCOL)
+    return make_atari_env(game)
 
 
 def atari_screen(env) -> np.ndarray:
@@ -284,6 +298,7 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
     base = env.unwrapped
     overhead_size = overhead_size or 84 * scale
     trail: list[tuple[int, int]] = []
+    goal: list[tuple[int, int] | None] = [None]  # last seen goal pixel (an eaten goal has no position)
     step, reward, success = 0, 0.0, False
 
     def frame() -> np.ndarray:
@@ -292,13 +307,16 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
         pixel = base.overhead_pixel(info["agent_pos"], overhead_size)
         trail.append((int(pixel[0]), int(pixel[1])))
         goal_pos = info.get("goal_pos")
-        goal = None if goal_pos is None else tuple(int(v) for v in base.overhead_pixel(goal_pos, overhead_size))
+        if goal_pos is not None and np.all(np.isfinite(goal_pos)):
+            goal[0] = tuple(int(v) for v in base.overhead_pixel(goal_pos, overhead_size))
         return compose_arena_frame(np.asarray(obs)[-1], base.render_overhead(overhead_size),
-                                   arena_text(episode, episodes, step, reward, success), scale, trail, goal)
+                                   arena_text(episode, episodes, step, reward, success), scale, trail, goal[0],
+                                   getattr(base, "agent_rotation", None))
 
+    act = _seeded_act(policy, seed)
     writer.append(frame())
     while True:
-        action = policy.act(np.asarray(obs)[None], deterministic=deterministic)[0]
+        action = act(np.asarray(obs)[None], deterministic)[0]
         obs, r, terminated, truncated, info = env.step(action)
         step += 1
         reward += float(r)
@@ -311,6 +329,17 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
         writer.append(last)
     return EpisodeResult(seed=seed, steps=step, reward=reward, success=success if kind == "arena" else None,
                          frames=writer.frames - frames_before)
+
+
+def _seeded_act(policy, seed: int):
+    """policy.act with its own generator per episode where the policy takes one (``rngs=``), so a
+    video is reproducible from its seed and recording during training leaves torch's global RNG alone."""
+    import inspect
+
+    if "rngs" not in inspect.signature(policy.act).parameters:
+        return lambda obs, deterministic: policy.act(obs, deterministic=deterministic)
+    rngs = [np.random.default_rng(seed)]
+    return lambda obs, deterministic: policy.act(obs, deterministic=deterministic, rngs=rngs)
 
 
 def record(policy, env, path: str | Path, seeds: list[int], kind: str, fps: float, scale: int = 4,
@@ -416,17 +445,22 @@ def _env_spec(args: argparse.Namespace, config: dict | None) -> EnvSpec:
         spec = EnvSpec.from_config(config)  # the env the policy was trained on
     else:
         raise ValueError("say what to record on: --task, --arena or --atari")
+    if config is not None and config["env"]["kind"] != spec.kind:
+        raise ValueError(f"the policy was trained on {config['env']['kind']} {config['env']['name']!r}; "
+                         f"it cannot play {'an' if spec.kind == 'arena' else 'an Atari game'} {spec.name!r}")
     kwargs = dict(spec.kwargs)
     if spec.kind == "arena" and config is not None and config["env"]["kind"] == "arena":
         # Frames as the policy saw them in training (frame-skip, size, reward), on whichever arena.
-        kwargs = {**dict(EnvSpec.from_config(config).kwargs), **kwargs}
+        trained = EnvSpec.from_config(config)
+        kwargs = {**dict(trained.kwargs), **kwargs}
+        spec = EnvSpec(spec.kind, spec.name, spec.kwargs, trained.frame_stack)
     if args.max_steps is not None:
         kwargs["max_steps"] = args.max_steps
     if args.quality is not None:
         if spec.kind != "arena":
             raise ValueError("--quality is for arenas")
         kwargs["quality"] = args.quality
-    return EnvSpec(spec.kind, spec.name, tuple(sorted(kwargs.items())))
+    return EnvSpec(spec.kind, spec.name, tuple(sorted(kwargs.items())), spec.frame_stack)
 
 
 def _default_out(args: argparse.Namespace, spec: EnvSpec, seeds: list[int]) -> Path:

@@ -28,7 +28,7 @@ def test_first_person_frame_is_upscaled_nearest_neighbour_beside_the_overhead():
     np.testing.assert_array_equal(frame[:336, :336], np.repeat(np.repeat(first_person, 4, 0), 4, 1))
     right = frame[:336, 336:]
     ring = right[250, 200 + 8]  # the goal: a ring of radius 8 around its pixel, hollow inside
-    assert ring[0] > 200 and ring[1] < 60 and ring[2] > 200, ring
+    assert ring[0] > 200 and ring[1] > 180 and ring[2] < 60, ring
     assert (right[250, 200] == 90).all()
     np.testing.assert_array_equal(right[60, 50], video.AGENT_COLOR)  # current position: a filled dot
     assert (right[300, 300] == 90).all()  # the rest of the overhead view is untouched
@@ -105,3 +105,71 @@ def test_record_rejects_bad_input(tmp_path, capsys):
     assert "--task, --arena or --atari" in capsys.readouterr().err
     assert record_cli(["random", "--atari", "Gravitar", "--episodes", "3", "--seeds", "1", "2"]) == 2
     assert "3 but 2 seeds" in capsys.readouterr().err
+
+
+def test_record_random_arena_episodes(tmp_path, capsys):
+    out = tmp_path / "goal.mp4"
+    assert record_cli(["random", "--task", "goal", "--seeds", "0", "1", "--max-steps", "6", "--fps", "10",
+                       "--scale", "2", "--hold", "0", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert f"wrote {out}" in printed
+    frames, fps, codec, pix_fmt = decode(out)
+    width = 84 * 2 + 84 * 2  # first-person x2 beside a 168-pixel overhead view
+    assert frames.shape == (2 * (1 + 6), 168 + video.bar_height(width), width, 3)
+    assert fps == pytest.approx(10) and codec == "h264" and pix_fmt.startswith("yuv420p")
+    assert frames[:, :168].std() > 5  # a rendered scene, not a blank frame
+
+
+def test_episode_frames_show_what_the_agent_saw(tmp_path):
+    from sipp_pomdp.envs import make_env
+
+    spec = video.EnvSpec("arena", "goal", (("max_steps", 3),))
+    env = video.make_recording_env(spec)
+    policy = video.RandomPolicy(9, seed=0)
+
+    class Frames:  # a writer that keeps frames instead of encoding them
+        def __init__(self):
+            self.frames, self.kept = 0, []
+
+        def append(self, frame):
+            self.kept.append(frame)
+            self.frames += 1
+
+    writer = Frames()
+    result = video.record_episode(env, policy, seed=5, writer=writer, kind="arena", scale=3)
+    env.close()
+    assert result.steps == 3 and result.frames == 4 and result.success is False
+    # The left panel of each frame is the agent's own 84x84 observation, upscaled x3.
+    plain = make_env("goal", max_steps=3)
+    obs, _ = plain.reset(seed=5)
+    np.testing.assert_array_equal(writer.kept[0][:252, :252], video.upscale_nearest(obs, 3))
+    plain.close()
+
+
+def test_record_a_trained_policy_from_its_run_directory(tmp_path, capsys):
+    """`record RUN_DIR` loads the network and plays the env it was trained on (from its config)."""
+    import torch
+    import yaml
+
+    from sipp_pomdp.agent import checkpoint
+    from sipp_pomdp.agent.networks import ActorCritic
+
+    run = tmp_path / "run"
+    (run / "videos").mkdir(parents=True)
+    config = {"env": {"kind": "arena", "name": "goal", "frame_skip": 2, "max_steps": 5, "reward": "binary",
+                      "quality": "fast", "frame_stack": 4},
+              "agent": {"name": "ppo"}, "seed": 0, "total_steps": 0, "num_envs": 1}
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+    torch.manual_seed(0)
+    model = ActorCritic((4, 84, 84, 3), 9)
+    checkpoint.save({"format": checkpoint.FORMAT, "kind": "model", "config": config, "obs_shape": [4, 84, 84, 3],
+                     "num_actions": 9, "intrinsic_value": False, "live_steps": 0, "model": model.state_dict()},
+                    run / "final.pt")
+    assert record_cli([str(run), "--seeds", "7", "--hold", "0", "--scale", "1", "--overhead-size", "84"]) == 0
+    out = run / "videos" / "goal_seed7.mp4"
+    assert f"wrote {out}" in capsys.readouterr().out
+    frames, _, _, _ = decode(out)
+    assert frames.shape[:3] == (1 + 5, 84 + video.bar_height(168), 168)  # max_steps 5 from the run's config
+
+    assert record_cli([str(run), "--atari", "Gravitar"]) == 2  # an arena policy cannot play Atari
+    assert "cannot play" in capsys.readouterr().err
