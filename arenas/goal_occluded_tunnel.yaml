@@ -16,7 +16,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [0]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -25,14 +25,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 13.4}]
+      positions: [!Vector3 {x: 20, y: 0, z: 14}]
       rotations: [0]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 26.6}]
+      positions: [!Vector3 {x: 20, y: 0, z: 26}]
       rotations: [0]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   1: !Arena
     t: 1000
     pass_mark: 0
@@ -45,7 +45,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [0]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -54,14 +54,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 13.4}]
+      positions: [!Vector3 {x: 20, y: 0, z: 14}]
       rotations: [0]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 26.6}]
+      positions: [!Vector3 {x: 20, y: 0, z: 26}]
       rotations: [0]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   2: !Arena
     t: 1000
     pass_mark: 0
@@ -74,7 +74,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -83,14 +83,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 13.4, y: 0, z: 20}]
+      positions: [!Vector3 {x: 14, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 26.6, y: 0, z: 20}]
+      positions: [!Vector3 {x: 26, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   3: !Arena
     t: 1000
     pass_mark: 0
@@ -103,7 +103,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -112,14 +112,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 13.4, y: 0, z: 20}]
+      positions: [!Vector3 {x: 14, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 26.6, y: 0, z: 20}]
+      positions: [!Vector3 {x: 26, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   4: !Arena
     t: 1000
     pass_mark: 0
@@ -132,7 +132,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [180]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -141,14 +141,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 26.6}]
+      positions: [!Vector3 {x: 20, y: 0, z: 26}]
       rotations: [180]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 13.4}]
+      positions: [!Vector3 {x: 20, y: 0, z: 14}]
       rotations: [180]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   5: !Arena
     t: 1000
     pass_mark: 0
@@ -161,7 +161,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [180]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -170,14 +170,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 26.6}]
+      positions: [!Vector3 {x: 20, y: 0, z: 26}]
       rotations: [180]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 20, y: 0, z: 13.4}]
+      positions: [!Vector3 {x: 20, y: 0, z: 14}]
       rotations: [180]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   6: !Arena
     t: 1000
     pass_mark: 0
@@ -190,7 +190,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -199,14 +199,14 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 26.6, y: 0, z: 20}]
+      positions: [!Vector3 {x: 26, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 13.4, y: 0, z: 20}]
+      positions: [!Vector3 {x: 14, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
   7: !Arena
     t: 1000
     pass_mark: 0
@@ -219,7 +219,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -228,11 +228,11 @@ arenas:
       sizes: [!Vector3 {x: 1, y: 1, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 26.6, y: 0, z: 20}]
+      positions: [!Vector3 {x: 26, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]
     - !Item
       name: LightBlock
-      positions: [!Vector3 {x: 13.4, y: 0, z: 20}]
+      positions: [!Vector3 {x: 14, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 5, y: 2, z: 1}]
+      sizes: [!Vector3 {x: 9, y: 2, z: 1}]

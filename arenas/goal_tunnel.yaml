@@ -16,7 +16,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [0]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -35,7 +35,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [0]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -54,7 +54,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -73,7 +73,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [90]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -92,7 +92,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [180]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -111,7 +111,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [180]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -130,7 +130,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal
@@ -149,7 +149,7 @@ arenas:
       name: CylinderTunnelTransparent
       positions: [!Vector3 {x: 20, y: 0, z: 20}]
       rotations: [270]
-      sizes: [!Vector3 {x: 8, y: 5, z: 12}]
+      sizes: [!Vector3 {x: 8, y: 5, z: 10}]
       colors: [!RGB {r: 200, g: 220, b: 255}]
     - !Item
       name: GoodGoal

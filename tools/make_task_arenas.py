@@ -34,7 +34,7 @@ TASKS = {
     "goal_tunnel": dict(
         about="The goal lies inside a transparent tunnel open at both ends; the tunnel walls are solid.",
         items=[
-            ("CylinderTunnelTransparent", (20, 0, 20), 0, (8, 5, 12), (200, 220, 255)),
+            ("CylinderTunnelTransparent", (20, 0, 20), 0, (8, 5, 10), (200, 220, 255)),
             ("GoodGoal", (20, 0, 20), 0, (1, 1, 1), None),
         ],
         starts=[((8, 0, 8), 45), ((32, 0, 8), 315)],
@@ -42,10 +42,10 @@ TASKS = {
     "goal_occluded_tunnel": dict(
         about="The same tunnel, both entrances blocked by movable boxes the agent must push aside.",
         items=[
-            ("CylinderTunnelTransparent", (20, 0, 20), 0, (8, 5, 12), (200, 220, 255)),
+            ("CylinderTunnelTransparent", (20, 0, 20), 0, (8, 5, 10), (200, 220, 255)),
             ("GoodGoal", (20, 0, 20), 0, (1, 1, 1), None),
-            ("LightBlock", (20, 0, 13.4), 0, (5, 2, 1), None),
-            ("LightBlock", (20, 0, 26.6), 0, (5, 2, 1), None),
+            ("LightBlock", (20, 0, 14.0), 0, (9, 2, 1), None),
+            ("LightBlock", (20, 0, 26.0), 0, (9, 2, 1), None),
         ],
         starts=[((8, 0, 8), 45), ((32, 0, 8), 315)],
     ),

@@ -32,7 +32,8 @@ TUNNEL_OPEN_FLOOR_DEG = 30.0  # segments within this angle of the bottom are lef
 
 # Densities (kg per unit volume): light blocks go where the agent pushes them,
 # heavy ones barely yield (the agent's force limit is AGENT_FORCE in world.py).
-DENSITY = {"LightBlock": 0.05, "HeavyBlock": 4.0, "UBlock": 0.3, "LBlock": 0.3, "JBlock": 0.3, "HollowBox": 0.3}
+DENSITY = {"LightBlock": 0.3, "HeavyBlock": 2.0, "UBlock": 0.3, "LBlock": 0.3, "JBlock": 0.3, "HollowBox": 0.3}
+BLOCK_FRICTION = [0.4, 0.005, 0.0001]
 
 GOAL_RGBA = {
     "GoodGoal": (0.1, 0.85, 0.1, 1.0),
@@ -150,7 +151,7 @@ def build_block(world, spec, obj: Placed, name: str):
     w, h, d = obj.size
     body = _movable_body(world, obj, name)
     rgba = BLOCK_RGBA.get(obj.type, _rgba(obj))
-    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), rgba, density=DENSITY[obj.type])
+    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), rgba, density=DENSITY[obj.type], friction=BLOCK_FRICTION)
     return body
 
 
@@ -158,7 +159,7 @@ def _boxes_body(world, obj: Placed, name: str, parts):
     """A movable body made of boxes given as (centre, half extents) in its local frame."""
     body = _movable_body(world, obj, name)
     for centre, half in parts:
-        _box(body, half, centre, _rgba(obj), density=DENSITY[obj.type])
+        _box(body, half, centre, _rgba(obj), density=DENSITY[obj.type], friction=BLOCK_FRICTION)
     return body
 
 

@@ -24,8 +24,9 @@ AGENT_RADIUS = 0.5
 AGENT_MASS = 1.0
 AGENT_SPEED = 10.0  # units per second when moving forward
 AGENT_TURN_RATE = math.radians(300.0)  # radians per second
-AGENT_KV = 20.0  # velocity-servo gain (N per unit/s): sets how hard the agent pushes
-AGENT_FORCE = 200.0  # the agent's force limit (N)
+AGENT_KV = 15.0  # velocity-servo gain (N per unit/s); with the force limit it makes heavy loads slow to accelerate
+AGENT_FORCE = 60.0  # the agent's force limit (N)
+FLOOR_FRICTION = 0.4
 EYE_HEIGHT = 0.2  # camera above the ball's centre
 EYE_FORWARD = 0.25
 FOVY = 60.0
@@ -97,7 +98,8 @@ def _add_actuators(spec):
 def _add_arena_shell(spec, world_body):
     half = ARENA_SIZE / 2
     world_body.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[half + 1, half + 1, 0.1],
-                        pos=[half, half, 0], rgba=list(FLOOR_RGBA))
+                        pos=[half, half, 0], rgba=list(FLOOR_RGBA),
+                        friction=[FLOOR_FRICTION, 0.005, 0.0001])
     h = OUTER_WALL_HEIGHT / 2
     for i, (pos, size) in enumerate([
         ([half, -0.5, h], [half + 1, 0.5, h]), ([half, ARENA_SIZE + 0.5, h], [half + 1, 0.5, h]),

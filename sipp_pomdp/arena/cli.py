@@ -1,0 +1,134 @@
+"""`sipp-pomdp arena check|show|run`: validate, look at, and smoke-run arena files."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+import warnings
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    sub = parser.add_subparsers(dest="arena_command", metavar="ACTION", required=True)
+    check = sub.add_parser("check", help="validate arena files or folders of them; prints a table")
+    check.add_argument("paths", nargs="+", help="arena files (.yaml) or folders")
+    check.add_argument("--lenient", action="store_true", help="skip unknown object types with a warning")
+
+    show = sub.add_parser("show", help="render the overhead and first-person views side by side")
+    show.add_argument("path", help="an arena file or a task name (goal, goal_tunnel, ...)")
+    show.add_argument("--out", default="view.png", help="PNG to write (default view.png)")
+    show.add_argument("--seed", type=int, default=0)
+    show.add_argument("--arena-index", type=int, default=None, help="which arena of the file (default: as reset draws)")
+    show.add_argument("--size", type=int, default=384, help="pixels per view (default 384)")
+    show.add_argument("--quality", choices=("fast", "high"), default="high")
+    show.add_argument("--lenient", action="store_true")
+
+    run = sub.add_parser("run", help="load, build and run random-action steps of every arena in files/folders")
+    run.add_argument("paths", nargs="+")
+    run.add_argument("--steps", type=int, default=50, help="random-action steps per arena (default 50)")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--lenient", action="store_true")
+
+
+def arena_files(paths) -> list[Path]:
+    """Files named, and the .yaml/.yml files inside folders named, in order."""
+    out = []
+    for p in map(Path, paths):
+        if p.is_dir():
+            out.extend(sorted(q for q in p.rglob("*") if q.suffix in (".yaml", ".yml")))
+        else:
+            out.append(p)
+    return out
+
+
+def _check(args) -> int:
+    from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
+
+    files = arena_files(args.paths)
+    rows, failures, total_arenas, total_items, types = [], [], 0, 0, set()
+    for f in files:
+        try:
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                config = load_arena_config(f, lenient=args.lenient)
+        except ArenaFileError as exc:
+            failures.append((f, str(exc)))
+            rows.append((str(f), "-", "-", "FAIL"))
+            continue
+        n_items = sum(len(a.items) for a in config.arenas)
+        names = sorted({i.name for a in config.arenas for i in a.items})
+        total_arenas += len(config.arenas)
+        total_items += n_items
+        types.update(names)
+        status = "ok" + (f" ({len(caught)} skipped)" if caught else "")
+        rows.append((str(f), str(len(config.arenas)), str(n_items), status))
+        for w in caught:
+            print(f"warning: {w.message}", file=sys.stderr)
+    width = max([len(r[0]) for r in rows] + [4])
+    print(f"{'file':<{width}}  arenas  items  status")
+    for r in rows:
+        print(f"{r[0]:<{width}}  {r[1]:>6}  {r[2]:>5}  {r[3]}")
+    print(f"\n{len(files)} files, {total_arenas} arenas, {total_items} items, "
+          f"{len(types)} object types: {', '.join(sorted(types))}")
+    print(f"{len(files) - len(failures)} passed, {len(failures)} failed")
+    for f, reason in failures:
+        print(f"FAIL {reason}")
+    return 1 if failures or not files else 0
+
+
+def _show(args) -> int:
+    import imageio.v3 as iio
+    import numpy as np
+
+    from sipp_pomdp.arena.env import ArenaEnv
+    from sipp_pomdp.envs import resolve_arena
+
+    env = ArenaEnv(resolve_arena(args.path), quality=args.quality, lenient=args.lenient,
+                   arena_index=args.arena_index)
+    _, info = env.reset(seed=args.seed)
+    image = np.concatenate([env.render_overhead(args.size), env.render_first_person(args.size)], axis=1)
+    env.close()
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    iio.imwrite(out, image)
+    print(f"wrote {out} (arena {info['arena_index']}: overhead left, first-person right)")
+    return 0
+
+
+def _run(args) -> int:
+    import numpy as np
+
+    from sipp_pomdp.arena.config import load_arena_config
+    from sipp_pomdp.arena.env import ArenaEnv
+
+    files = arena_files(args.paths)
+    passed, failures = 0, []
+    start = time.perf_counter()
+    for f in files:
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                config = load_arena_config(f, lenient=args.lenient)
+            env = ArenaEnv(config)
+            rng = np.random.default_rng(args.seed)
+            for index in range(len(config.arenas)):
+                obs, _ = env.reset(seed=args.seed, options={"arena_index": index})
+                for _ in range(args.steps):
+                    obs, _, terminated, truncated, _ = env.step(int(rng.integers(9)))
+                    if terminated or truncated:
+                        obs, _ = env.reset(options={"arena_index": index})
+                if obs.shape != (84, 84, 3):
+                    raise RuntimeError(f"observation has shape {obs.shape}")
+            env.close()
+            passed += 1
+            print(f"ok   {f} ({len(config.arenas)} arenas x {args.steps} steps)")
+        except Exception as exc:  # noqa: BLE001 - every failure is reported with its reason
+            failures.append((f, f"{type(exc).__name__}: {exc}"))
+            print(f"FAIL {f}: {type(exc).__name__}: {exc}")
+    print(f"\n{passed} passed, {len(failures)} failed ({time.perf_counter() - start:.1f} s)")
+    return 1 if failures or not files else 0
+
+
+def run(args) -> int:
+    return {"check": _check, "show": _show, "run": _run}[args.arena_command](args)

@@ -1,0 +1,155 @@
+"""`sipp-pomdp bench env`: arena env steps/s beside the raw MuJoCo limit, in the same run.
+
+The raw limit for a task is the same model doing only what an agent step must:
+``frame_skip`` frames of ``mj_step`` and one render (update scene, render,
+read pixels) with the same GL context, no Python beyond the loop. The env and
+the raw loop are measured in alternating rounds so machine drift hits both
+alike; the ratio is what to read. Vector envs (async, one process per copy)
+report total agent steps/s. ``--memory-steps N`` also samples one env's
+resident memory over N steps.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import time
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: the five)")
+    parser.add_argument("--steps", type=int, default=1000, help="agent steps per measurement round")
+    parser.add_argument("--rounds", type=int, default=3, help="alternating env/raw rounds (best is kept)")
+    parser.add_argument("--vector", type=int, nargs="*", default=[2, 4, 8], help="vector env sizes")
+    parser.add_argument("--vector-steps", type=int, default=300, help="vector steps per measurement")
+    parser.add_argument("--memory-steps", type=int, default=0, help="also track RSS over this many steps")
+    parser.add_argument("--csv", default=None, help="write the results here as CSV")
+
+
+def _env_rate(env, steps: int, rng) -> float:
+    actions = rng.integers(0, 9, size=steps)
+    start = time.perf_counter()
+    for a in actions:
+        _, _, terminated, truncated, _ = env.step(int(a))
+        if terminated or truncated:
+            env.reset()
+    return steps / (time.perf_counter() - start)
+
+
+def _raw_rate(env, steps: int) -> float:
+    """The same model: frame_skip x FRAME_SUBSTEPS mj_step calls and one render per agent step."""
+    import mujoco
+    import numpy as np
+
+    from sipp_pomdp.arena.world import FRAME_SUBSTEPS
+
+    model = env.world.model
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    r = env._renderer  # noqa: SLF001 - the same GL and MjrContext the env uses
+    r.gl_context.make_current()
+    scene, ctx = r._scene, r._mjr  # noqa: SLF001
+    option, perturb = mujoco.MjvOption(), mujoco.MjvPerturb()
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+    cam.fixedcamid = env.world.eye_camera
+    viewport = mujoco.MjrRect(0, 0, env.size, env.size)
+    buf = np.empty((env.size, env.size, 3), dtype=np.uint8)
+    nstep = env.frame_skip * FRAME_SUBSTEPS
+    start = time.perf_counter()
+    for _ in range(steps):
+        mujoco.mj_step(model, data, nstep=nstep)
+        mujoco.mjv_updateScene(model, data, option, perturb, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
+        mujoco.mjr_render(viewport, scene, ctx)
+        mujoco.mjr_readPixels(buf, None, viewport, ctx)
+    return steps / (time.perf_counter() - start)
+
+
+def _vector_rate(task: str, n: int, steps: int) -> float:
+    import numpy as np
+
+    from sipp_pomdp.envs import make_vector_env
+
+    venv = make_vector_env(task, num_envs=n, seed=0, vectorization="async")
+    venv.reset(seed=0)
+    rng = np.random.default_rng(0)
+    for _ in range(20):  # warm up the workers
+        venv.step(rng.integers(0, 9, size=n))
+    start = time.perf_counter()
+    for _ in range(steps):
+        venv.step(rng.integers(0, 9, size=n))
+    rate = steps * n / (time.perf_counter() - start)
+    venv.close()
+    return rate
+
+
+def _rss_mb() -> float:
+    with open(f"/proc/{os.getpid()}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def run(args) -> int:
+    import numpy as np
+
+    from sipp_pomdp.arena.env import ArenaEnv
+    from sipp_pomdp.arena.gl import backend_in_use
+    from sipp_pomdp.envs import TASKS, resolve_arena
+
+    tasks = args.tasks or list(TASKS)
+    rows = []
+    print(f"env benchmark: 84x84, frame-skip 2, {args.steps} steps x {args.rounds} rounds, "
+          f"LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', '0 (default)')}")
+    print(f"{'task':<22} {'env steps/s':>12} {'raw MuJoCo':>11} {'ratio':>6}")
+    for task in tasks:
+        env = ArenaEnv(resolve_arena(task))
+        env.reset(seed=0)
+        rng = np.random.default_rng(0)
+        _env_rate(env, 100, rng)  # warm up
+        env_best, raw_best = 0.0, 0.0
+        for _ in range(args.rounds):
+            env_best = max(env_best, _env_rate(env, args.steps, rng))
+            raw_best = max(raw_best, _raw_rate(env, args.steps))
+        ratio = env_best / raw_best
+        rows.append({"measure": "single", "task": task, "envs": 1, "steps_per_s": round(env_best, 1),
+                     "raw_mujoco_per_s": round(raw_best, 1), "ratio": round(ratio, 3)})
+        print(f"{task:<22} {env_best:>12.0f} {raw_best:>11.0f} {ratio:>6.2f}")
+        env.close()
+    print(f"(GL backend: {backend_in_use()})")
+
+    if args.vector:
+        task = tasks[0]
+        print(f"\nvector env ({task}, async, one process per copy; {os.cpu_count()} CPUs)")
+        print(f"{'copies':>6} {'total steps/s':>14}")
+        for n in args.vector:
+            rate = _vector_rate(task, n, args.vector_steps)
+            rows.append({"measure": "vector", "task": task, "envs": n, "steps_per_s": round(rate, 1),
+                         "raw_mujoco_per_s": "", "ratio": ""})
+            print(f"{n:>6} {rate:>14.0f}")
+
+    if args.memory_steps:
+        env = ArenaEnv(resolve_arena(tasks[0]))
+        env.reset(seed=0)
+        rng = np.random.default_rng(0)
+        samples = []
+        chunk = max(args.memory_steps // 10, 1)
+        for i in range(10):
+            _env_rate(env, chunk, rng)
+            samples.append(_rss_mb())
+        print(f"\nresident memory over {args.memory_steps} steps (MB, every {chunk}): "
+              + " ".join(f"{s:.0f}" for s in samples))
+        print(f"growth after the first tenth: {samples[-1] - samples[0]:+.1f} MB")
+        rows.append({"measure": "memory_growth_mb", "task": tasks[0], "envs": 1,
+                     "steps_per_s": round(samples[-1] - samples[0], 1), "raw_mujoco_per_s": "", "ratio": ""})
+        env.close()
+
+    if args.csv:
+        with open(args.csv, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+        print(f"wrote {args.csv}")
+    return 0

@@ -1,0 +1,193 @@
+"""The arena env: Gymnasium contract, determinism, camera conventions, object behaviour."""
+
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import sipp_pomdp  # noqa: F401 - registers the ids
+from sipp_pomdp.arena.config import parse_arena_config
+from sipp_pomdp.arena.env import ArenaEnv, is_dark
+from sipp_pomdp.envs import TASKS, make_env, make_vector_env
+from sipp_pomdp.registration import ARENA_ID
+
+FORWARD = 3
+GREEN = np.array([25, 217, 25])
+
+
+def goal_mask(frame):
+    """Pixels of the good goal's green (lit or shaded), and nothing else in the arenas."""
+    f = frame.astype(int)
+    return (f[..., 1] > 90) & (f[..., 1] > 1.6 * f[..., 0]) & (f[..., 1] > 1.6 * f[..., 2])
+
+
+def arena(text_items, **arena_fields):
+    fields = "".join(f"    {k}: {v}\n" for k, v in arena_fields.items())
+    return parse_arena_config(f"!ArenaConfig\narenas:\n  0: !Arena\n{fields}    items:\n{text_items}", "test.yaml")
+
+
+AGENT_AT = "    - !Item\n      name: Agent\n      positions: [!Vector3 {{x: {x}, y: 0, z: {z}}}]\n      rotations: [{r}]\n"
+
+
+def item(name, x, z, size=(1, 1, 1), y=0, rot=0):
+    return (f"    - !Item\n      name: {name}\n      positions: [!Vector3 {{x: {x}, y: {y}, z: {z}}}]\n"
+            f"      rotations: [{rot}]\n      sizes: [!Vector3 {{x: {size[0]}, y: {size[1]}, z: {size[2]}}}]\n")
+
+
+def body_of(env, type_name):
+    k = next(i for i, o in enumerate(env.world.objects) if o.type == type_name)
+    return env.world.model.body(f"{type_name}_{k}").id
+
+
+def test_every_shared_animalai_file_builds_and_steps(animalai_configs):
+    for path in sorted(animalai_configs.glob("*.yaml")):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            env = ArenaEnv(path, lenient=True)
+        obs, info = env.reset(seed=1)
+        for t in range(20):
+            obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+            if terminated or truncated:
+                obs, info = env.reset()
+        assert obs.shape == (84, 84, 3) and obs.dtype == np.uint8 and obs.std() > 1, path.name
+        env.close()
+
+
+def test_03_23_01_goal_is_straight_ahead(animalai_configs):
+    """Rotation 90 faces +x: the goal at (35, 0, 20) is dead centre from (5, 0, 20)."""
+    env = ArenaEnv(animalai_configs / "03-23-01.yaml")
+    env.reset(seed=0)
+    assert abs(env.agent_rotation - 90) < 1e-6
+    # The boxes in the corridor hide the goal itself, so also render the same arena without them.
+    text = (animalai_configs / "03-23-01.yaml").read_text()
+    no_boxes = text.replace("name: Cardbox1", "name: Cardbox1\n      positions: []") \
+        .split("    - !Item\n      name: Cardbox1")[0] + "    - !Item\n      name: GoodGoal" + \
+        text.split("name: GoodGoal")[1]
+    env2 = ArenaEnv(parse_arena_config(no_boxes, "03-23-01-no-boxes.yaml"))
+    obs, _ = env2.reset(seed=0)
+    mask = goal_mask(obs)
+    assert mask.sum() >= 2, "the goal is not in view"
+    cols = np.nonzero(mask)[1]
+    assert abs(cols.mean() - 41.5) < 2.0, f"goal centred at column {cols.mean():.1f}, expected the middle"
+
+
+def test_same_seed_same_frames():
+    runs = []
+    for _ in range(2):
+        env = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal_occluded_tunnel"))
+        frames = [env.reset(seed=123)[0]]
+        rng = np.random.default_rng(0)
+        for _ in range(30):
+            frames.append(env.step(int(rng.integers(9)))[0])
+        runs.append(np.stack(frames))
+        env.close()
+    np.testing.assert_array_equal(runs[0], runs[1])
+    assert not np.array_equal(runs[0][0], runs[0][-1])  # the view changes as the agent moves
+
+
+@pytest.mark.parametrize("env_id", sorted(TASKS.values()) + [ARENA_ID])
+def test_check_env_passes_for_every_registered_id(env_id):
+    kwargs = {"arena": "goal_tunnel"} if env_id == ARENA_ID else {}
+    env = gymnasium.make(env_id, **kwargs)
+    check_env(env.unwrapped, skip_render_check=True)
+    env.close()
+
+
+def test_renderer_is_kept_across_resets_and_steps_do_not_leak():
+    import resource
+
+    env = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal_behind_wall"))
+    env.reset(seed=0)
+    for _ in range(300):
+        env.step(env.action_space.sample())
+    base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    for episode in range(30):
+        env.reset()
+        for _ in range(100):
+            env.step(env.action_space.sample())
+    grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - base) / 1024
+    assert env._renderer.contexts_built == 1  # same meshes and textures: no new MjrContext
+    assert grown_mb < 20, f"resident memory grew {grown_mb:.1f} MB over 3000 steps and 30 resets"
+
+
+def test_info_and_views():
+    env = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal"), render_mode="rgb_array", render_view="overhead")
+    obs, info = env.reset(seed=0)
+    for key in ("success", "agent_pos", "goal_pos", "passed", "arena_index", "score"):
+        assert key in info
+    top = env.render()
+    assert top.shape == (256, 256, 3)
+    col, row = env.overhead_pixel(info["goal_pos"], 256)
+    patch = top[max(row - 3, 0):row + 4, max(col - 3, 0):col + 4]
+    assert goal_mask(patch).any(), "the goal is not where overhead_pixel says"
+    assert env.render_first_person(128).shape == (128, 128, 3)
+
+
+def test_light_box_is_pushed_heavy_box_barely():
+    moved = {}
+    for name in ("LightBlock", "HeavyBlock"):
+        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 13, size=(2, 1, 2))))
+        env.reset(seed=0)
+        start = env.data.xpos[body_of(env, name)].copy()
+        for _ in range(30):
+            env.step(FORWARD)
+        moved[name] = np.linalg.norm(env.data.xpos[body_of(env, name)] - start)
+        env.close()
+    assert moved["LightBlock"] > 3.0, moved
+    assert moved["HeavyBlock"] < 0.6 * moved["LightBlock"], moved
+
+
+def test_vector_env_stacks_four_frames():
+    venv = make_vector_env("goal", num_envs=2, seed=0, vectorization="sync")
+    obs, info = venv.reset(seed=0)
+    assert obs.shape == (2, 4, 84, 84, 3) and obs.dtype == np.uint8
+    np.testing.assert_array_equal(obs[:, 0], obs[:, 3])  # padded with the reset frame
+    obs2, *_ = venv.step(np.array([FORWARD, FORWARD]))
+    np.testing.assert_array_equal(obs2[:, 2], obs[:, 3])
+    venv.close()
+
+
+def test_make_env_by_task_and_by_path(tmp_path):
+    env = make_env("goal")
+    assert env.observation_space.shape == (84, 84, 3)
+    env.close()
+    with pytest.raises(FileNotFoundError, match="tasks: goal"):
+        make_env("no_such_task")
+
+
+def test_blackout_frames_are_dark_and_the_light_returns():
+    assert [is_dark(f, (4, 8)) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    assert [is_dark(f, (-4,)) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[4, 8]"),
+                   frame_skip=2)
+    obs, _ = env.reset(seed=0)
+    frames = [obs] + [env.step(0)[0] for _ in range(5)]  # frames 0, 2, 4, 6, 8, 10
+    assert [bool(f.max() == 0) for f in frames] == [False, False, True, True, False, False]
+
+
+def test_animalai_reward_and_pass_mark():
+    items = AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 14, size=(2, 2, 2))
+    env = ArenaEnv(arena(items, t=100, pass_mark=1.5), reward="animalai")
+    env.reset(seed=0)
+    total, steps = 0.0, 0
+    while True:
+        _, r, term, trunc, info = env.step(FORWARD)
+        total, steps = total + r, steps + 1
+        if term or trunc:
+            break
+    assert term and info["success"]
+    assert total == pytest.approx(2.0 - steps / 100)  # +size of the goal, -1/t per step
+    assert info["passed"] is True
+
+
+def test_bad_goal_and_death_zone_end_the_episode():
+    for name, size in (("BadGoal", (1, 1, 1)), ("DeathZone", (6, 0, 6))):
+        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 15, size=size)), reward="animalai")
+        env.reset(seed=0)
+        for _ in range(60):
+            _, r, term, trunc, info = env.step(FORWARD)
+            if term:
+                break
+        assert term and not info["success"] and info["score"] < 0, name
