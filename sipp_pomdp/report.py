@@ -17,8 +17,8 @@ How the numbers are made, so a reader can check them:
   N logged values, applied before interpolation; the tables never use it.
 - **Final performance** of one run: the mean of its metric over the logged
   rows in its last ``--final-fraction`` of live steps (default 10%),
-  weighted by the number of episodes finished in each row when
-  ``metrics.csv`` has an ``episodes`` column. Across seeds: the mean, the
+  weighted by the number of episodes finished in each row (``new_episodes``,
+  or the increments of the cumulative ``episodes``). Across seeds: the mean, the
   sample standard deviation (ddof=1), and with 3 or more seeds the
   interquartile mean (IQM, ``scipy.stats.trim_mean(x, 0.25)``, as rliable
   computes it) with a 95% percentile-bootstrap confidence interval over seeds
@@ -181,8 +181,7 @@ def load_run(path: str | Path) -> Run:
         raise ReportError(f"{metrics_path}: no rows yet")
     all_steps = np.array([_number(r["live_steps"]) for r in rows])
     values = np.array([_number(r[metric]) for r in rows])
-    weights = np.array([_number(r.get("episodes")) for r in rows]) if "episodes" in columns else np.ones(len(rows))
-    weights = np.where(np.isfinite(weights), weights, 1.0)
+    weights = _episode_weights(rows, columns)
     keep = np.isfinite(values) & np.isfinite(all_steps)
     if not keep.any():
         raise ReportError(f"{metrics_path}: column {metric!r} has no numbers yet (no episode finished)")
@@ -200,6 +199,21 @@ def load_run(path: str | Path) -> Run:
         weights=weights[keep][order],
         last_step=int(np.nanmax(all_steps)),
     )
+
+
+def _episode_weights(rows: list[dict], columns: list[str]) -> np.ndarray:
+    """Episodes finished in each row: ``new_episodes`` as train writes it, else the increments
+    of the cumulative ``episodes`` column; 1 per row where neither is known."""
+    if "new_episodes" in columns:
+        weights = np.array([_number(r["new_episodes"]) for r in rows])
+    elif "episodes" in columns:
+        cumulative = np.array([_number(r["episodes"]) for r in rows])
+        weights = np.diff(cumulative, prepend=0.0)
+        if not np.all(np.isfinite(weights)) or np.any(weights < 0):
+            weights = np.ones(len(rows))
+    else:
+        weights = np.ones(len(rows))
+    return np.where(np.isfinite(weights), weights, 1.0)
 
 
 def group_runs(runs: list[Run]) -> dict[tuple[str, str], list[Run]]:

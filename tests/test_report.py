@@ -32,12 +32,14 @@ def make_run(root: Path, name: str, task: str, agent: str, seed: int, steps, val
     metric = "success_rate" if kind == "arena" else "episode_return"
     with open(run / "metrics.csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["live_steps", "episodes", "success_rate", "episode_return", "sps", "policy_loss"])
+        # As train writes it: episodes is cumulative, new_episodes finished in the interval.
+        w.writerow(["live_steps", "episodes", "new_episodes", "success_rate", "episode_return", "sps", "policy_loss"])
+        total = 0
         for i, (s, v) in enumerate(zip(steps, values)):
             n = 1 if episodes is None else episodes[i]
+            total += n
             success = "" if kind == "atari" else v
-            ret = v if metric == "episode_return" else v
-            w.writerow([s, n, success, ret, 500.0, 0.01])
+            w.writerow([s, total, n, success, v, 500.0, 0.01])
     return run
 
 
@@ -94,6 +96,12 @@ def test_final_value_is_weighted_by_episodes(tmp_path):
     run = report.load_run(run_dir)
     # Last 20% of 1000 steps: rows at 900 (1 episode, 0.0) and 1000 (3 episodes, 1.0).
     assert report.final_value(run, 0.2) == pytest.approx(0.75)
+    # Without new_episodes, the increments of the cumulative episodes column give the same weights.
+    text = (run_dir / "metrics.csv").read_text().splitlines()
+    header = text[0].split(",")
+    keep = [i for i, c in enumerate(header) if c != "new_episodes"]
+    (run_dir / "metrics.csv").write_text("\n".join(",".join(line.split(",")[i] for i in keep) for line in text) + "\n")
+    assert report.final_value(report.load_run(run_dir), 0.2) == pytest.approx(0.75)
 
 
 def test_unequal_length_runs_are_aligned_without_extrapolation(tmp_path):
