@@ -39,7 +39,6 @@ import csv
 import math
 import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -351,11 +350,16 @@ def summarize(task: str, agent: str, runs: list[Run], final_fraction: float) -> 
 # --------------------------------------------------------------------------- writing
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
+def _temp_beside(path: Path) -> str:
+    """A hidden temporary name in the same folder (so os.replace is atomic), same suffix."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    return str(path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}"))
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = _temp_beside(path)
     try:
-        with os.fdopen(fd, "w", newline="") as f:
+        with open(tmp, "w", newline="") as f:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
@@ -367,9 +371,7 @@ def _atomic_write_text(path: Path, text: str) -> None:
 
 
 def _atomic_savefig(fig, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
+    tmp = _temp_beside(path)
     try:
         fig.savefig(tmp, format=path.suffix.lstrip("."), dpi=200, bbox_inches="tight")
         os.replace(tmp, path)

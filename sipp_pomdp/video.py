@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -159,8 +158,8 @@ class Mp4Writer:
         if fps <= 0:
             raise ValueError(f"fps must be positive, got {fps}")
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, self._tmp = tempfile.mkstemp(prefix=f".{self.path.stem}.", suffix=".mp4", dir=self.path.parent)
-        os.close(fd)
+        # A hidden name beside the target (same file system, so the rename is atomic), ending in .mp4 for ffmpeg.
+        self._tmp = str(self.path.with_name(f".{self.path.stem}.tmp{os.getpid()}.mp4"))
         self.frames = 0
         self.shape: tuple[int, ...] | None = None
         self._writer = imageio.get_writer(

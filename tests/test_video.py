@@ -57,6 +57,15 @@ def test_mp4_decodes_with_the_frames_size_and_fps_written(tmp_path):
     assert codec == "h264" and pix_fmt.startswith("yuv420p")
     np.testing.assert_allclose(decoded.mean(axis=(1, 2, 3)), [20 * i for i in range(9)], atol=2)
     assert [p.name for p in tmp_path.iterdir()] == ["clip.mp4"]  # no temporary file left
+    assert path.stat().st_mode & 0o600 == 0o600 and path.stat().st_mode & 0o044 == 0o044 & ~_umask()
+
+
+def _umask() -> int:
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def test_a_failed_recording_leaves_no_file(tmp_path):
