@@ -1,0 +1,207 @@
+"""PPO: GAE and the loss against hand-computed values; the network's input
+handling; REPLAY inside the collector (values/log-probs from the current
+network, live-step counting, the replayed fraction)."""
+
+import numpy as np
+import pytest
+import torch
+
+from sipp_pomdp.agent.config import resolve_config
+from sipp_pomdp.agent.networks import ActorCritic
+from sipp_pomdp.agent.ppo import PPO, compute_gae, ppo_loss
+from toy_env import Corridor, make_stacked
+
+import gymnasium as gym
+
+
+def test_gae_matches_hand_computation():
+    # one env, three steps; the second transition ends an episode
+    rewards = torch.tensor([[1.0], [0.0], [2.0]])
+    values = torch.tensor([[0.5], [0.2], [0.1]])
+    ends = torch.tensor([[0.0], [1.0], [0.0]])
+    adv, ret = compute_gae(rewards, values, ends, torch.tensor([0.4]), gamma=0.9, lam=0.8)
+    # t=2: 2 + 0.9*0.4 - 0.1 = 2.26
+    # t=1: episode ends: 0 - 0.2 = -0.2 (no bootstrap, no carry)
+    # t=0: delta = 1 + 0.9*0.2 - 0.5 = 0.68; A = 0.68 + 0.9*0.8*(-0.2) = 0.536
+    assert adv[:, 0].tolist() == pytest.approx([0.536, -0.2, 2.26])
+    assert ret[:, 0].tolist() == pytest.approx([1.036, 0.0, 2.36])
+
+
+def test_gae_without_ends_is_non_episodic():
+    rewards = torch.tensor([[0.0], [1.0]])
+    values = torch.tensor([[0.0], [0.0]])
+    adv, _ = compute_gae(rewards, values, torch.zeros(2, 1), torch.tensor([1.0]), gamma=0.5, lam=1.0)
+    # t=1: 1 + 0.5*1 = 1.5; t=0: 0 + 0.5*0 - 0 + 0.5*1.5 = 0.75
+    assert adv[:, 0].tolist() == pytest.approx([0.75, 1.5])
+
+
+def test_ppo_loss_matches_hand_computation():
+    new_logp = torch.log(torch.tensor([0.5, 0.2]))
+    old_logp = torch.log(torch.tensor([0.4, 0.25]))       # ratios 1.25 and 0.8
+    adv = torch.tensor([1.0, -1.0])
+    loss, stats = ppo_loss(new_logp, old_logp, adv, torch.tensor([1.0, 2.0]),
+                           new_values=torch.tensor([1.0, 0.0]), old_values=torch.tensor([0.5, 0.5]),
+                           returns=torch.tensor([2.0, 0.0]),
+                           clip=0.15, value_clip=0.15, vf_coef=0.1, ent_coef=0.02, norm_adv=False)
+    # policy: max(-1*1.25, -1*1.15) = -1.15; max(0.8, 0.85) = 0.85 -> mean -0.15
+    assert stats["policy_loss"].item() == pytest.approx(-0.15)
+    # value: max((1-2)^2, (0.65-2)^2) = 1.8225; max(0, (0.35-0)^2) = 0.1225 -> 0.5 * mean = 0.48625
+    assert stats["value_loss"].item() == pytest.approx(0.48625)
+    assert stats["entropy"].item() == pytest.approx(1.5)
+    assert loss.item() == pytest.approx(-0.15 - 0.02 * 1.5 + 0.1 * 0.48625)
+    assert stats["clip_fraction"].item() == pytest.approx(1.0)  # both ratios beyond 1 +- 0.15
+
+
+def test_ppo_loss_normalises_advantages_and_unclipped_value():
+    logp = torch.log(torch.tensor([0.5, 0.5]))
+    _, stats = ppo_loss(logp, logp, torch.tensor([3.0, 1.0]), torch.zeros(2),
+                        new_values=torch.tensor([1.0, 0.0]), old_values=torch.tensor([0.0, 0.0]),
+                        returns=torch.tensor([2.0, 0.0]), clip=0.2, value_clip=None, vf_coef=1.0,
+                        ent_coef=0.0, norm_adv=True)
+    # advantages normalise to +-1/sqrt(2) * sqrt(2) = +-0.7071 (std with Bessel's correction): mean 0
+    assert stats["policy_loss"].item() == pytest.approx(0.0, abs=1e-6)
+    assert stats["value_loss"].item() == pytest.approx(0.5 * (1.0 + 0.0) / 2)
+
+
+def test_network_takes_uint8_stacks_and_orders_channels_frame_major():
+    torch.manual_seed(0)
+    net = ActorCritic((4, 84, 84, 3), 9)
+    obs = torch.randint(0, 256, (2, 4, 84, 84, 3), dtype=torch.uint8)
+    x = net.preprocess(obs)
+    assert x.shape == (2, 12, 84, 84) and x.dtype == torch.float32
+    assert x.is_contiguous(memory_format=torch.channels_last)
+    # channel 3*f + c is frame f, colour c, scaled to [0, 1]
+    assert torch.allclose(x[1, 3 * 2 + 1], obs[1, 2, :, :, 1].float() / 255)
+    plain = ActorCritic((4, 84, 84, 3), 9, channels_last=False)
+    plain.load_state_dict(net.state_dict())
+    with torch.no_grad():
+        a, b = net(obs), plain(obs)
+    assert torch.allclose(a[0], b[0], atol=1e-5) and torch.allclose(a[1], b[1], atol=1e-5)
+    assert a[0].shape == (2, 9) and a[1].shape == (2,) and a[2] is None
+    with pytest.raises(ValueError, match="shape"):
+        net(torch.zeros(1, 4, 84, 84, dtype=torch.uint8))
+
+
+def test_grayscale_stacks_have_four_channels():
+    net = ActorCritic((4, 84, 84), 6, intrinsic_value=True)
+    logits, value, value_int = net(torch.zeros(3, 4, 84, 84, dtype=torch.uint8))
+    assert logits.shape == (3, 6) and value.shape == (3,) and value_int.shape == (3,)
+
+
+def test_orthogonal_init_scales():
+    net = ActorCritic((4, 84, 84, 3), 9)
+    w = net.policy.weight.detach()
+    # orthogonal rows with gain 0.01: W W^T = 0.01^2 I
+    assert torch.allclose(w @ w.T, 1e-4 * torch.eye(9), atol=1e-6)
+    assert torch.count_nonzero(net.value.bias) == 0
+
+
+# ----------------------------------------------------------------- collector + REPLAY
+
+
+class CountingEnv(gym.Wrapper):
+    """Counts the env steps really taken (to check the live-step counter)."""
+
+    calls = 0
+
+    def step(self, action):
+        CountingEnv.calls += 1
+        return self.env.step(action)
+
+
+def _counting_fixed_length(length):
+    return gym.wrappers.FrameStackObservation(CountingEnv(Corridor(fixed_length=length)), 4, padding_type="reset")
+
+
+def _agent_config(**sets):
+    items = [f"{k}={v}" for k, v in sets.items()]
+    return resolve_config("sipp_replay", "arena", "goal", 0, sets=items)["agent"]
+
+
+def test_replay_fraction_approaches_epsilon_and_live_steps_exclude_replays():
+    torch.manual_seed(0)
+    CountingEnv.calls = 0
+    cfg = _agent_config(**{"ppo.n_steps": 50, "replay.buffer_size": 2, "replay.prob": 0.3})
+    ppo = PPO([lambda: _counting_fixed_length(5)] * 4, cfg, seed=0)
+    ppo.start([0, 1, 2, 3])
+    fractions = []
+    for _ in range(12):
+        stats = ppo.collect()
+        assert stats["live_steps"] + stats["replayed_steps"] == 50 * 4
+        assert len(ppo.buffer) == 2  # every 5-step episode succeeds, so it fills in the first rollout
+        fractions.append(stats["replay_fraction"])
+    assert CountingEnv.calls == ppo.live_steps  # replayed steps never step an env
+    assert ppo.live_steps + ppo.replayed_steps == 12 * 50 * 4
+    assert np.mean(fractions[1:]) == pytest.approx(0.3, abs=0.06)
+
+
+def test_replayed_steps_get_value_and_logp_from_the_current_network():
+    torch.manual_seed(1)
+    cfg = _agent_config(**{"ppo.n_steps": 40, "replay.buffer_size": 3, "replay.prob": 0.5})
+    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=1)
+    ppo.start([0, 1, 2])
+    ppo.collect()
+    ppo.collect()
+    s = ppo.storage
+    assert s.replayed.any()
+    with torch.no_grad():
+        logits, values, _ = ppo.model(s.obs.reshape((-1,) + ppo.obs_shape))
+    logp = torch.log_softmax(logits, -1).gather(1, s.actions.reshape(-1, 1)).squeeze(1)
+    assert torch.allclose(s.values.flatten(), values, atol=1e-5)
+    assert torch.allclose(s.logprobs.flatten(), logp, atol=1e-5)
+
+
+def test_replay_logp_zero_gives_replayed_actions_probability_one():
+    torch.manual_seed(2)
+    cfg = _agent_config(**{"ppo.n_steps": 40, "replay.prob": 0.5, "replay.logp": "zero"})
+    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=2)
+    ppo.start([0, 1, 2])
+    ppo.collect()
+    ppo.collect()
+    s = ppo.storage
+    assert s.replayed.any() and (~s.replayed).any()
+    assert torch.all(s.logprobs[s.replayed] == 0.0)
+    assert torch.all(s.logprobs[~s.replayed] < 0.0)
+
+
+def test_replayed_stacks_are_the_stacks_the_live_episode_showed():
+    """Every replayed observation in the rollout equals a stack the frame-stack
+    wrapper produced live: the toy frames carry the step count and start cell."""
+    torch.manual_seed(3)
+    cfg = _agent_config(**{"ppo.n_steps": 60, "replay.prob": 0.6, "replay.buffer_size": 4})
+    ppo = PPO([lambda: make_stacked(goal=3, max_steps=12)] * 2, cfg, seed=3)
+    ppo.start([5, 6])
+    live_stacks = set()
+    for _ in range(3):
+        ppo.collect()
+        s = ppo.storage
+        for t in range(s.n_steps):
+            for i in range(s.num_envs):
+                key = s.obs[t, i].numpy().tobytes()
+                if not s.replayed[t, i]:
+                    live_stacks.add(key)
+                else:
+                    assert key in live_stacks
+    assert ppo.replayed_steps > 0
+
+
+def test_time_limit_bootstraps_from_the_final_observation():
+    torch.manual_seed(4)
+    cfg = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.n_steps=8"])["agent"]
+    # goal 10 cannot be reached in 3 steps: every episode is cut by the time limit
+    ppo = PPO([lambda: make_stacked(goal=10, max_steps=3)], cfg, seed=4)
+    ppo.start([0])
+    ppo.collect()
+    s = ppo.storage
+    ends = s.ends[:, 0].nonzero().flatten().tolist()
+    assert ends == [2, 5]
+    # the first episode's final obs is not in the storage: replay the actions to get it
+    env = make_stacked(goal=10, max_steps=3)
+    env.reset(seed=0)
+    for a in s.actions[:3, 0].tolist():
+        final_obs, reward, terminated, truncated, _ = env.step(a)
+    assert truncated and not terminated and reward == 0.0
+    with torch.no_grad():
+        final_value = ppo.model(torch.from_numpy(final_obs[None]))[1].item()
+    assert s.rewards[2, 0].item() == pytest.approx(0.99 * final_value, rel=1e-5)
+    assert s.rewards[0, 0].item() == 0.0

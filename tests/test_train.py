@@ -1,0 +1,168 @@
+"""`sipp-pomdp train` on the real goal task: the run directory, resume after
+SIGKILL, refusing a different config; presets and --set."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from sipp_pomdp.agent import load_policy
+from sipp_pomdp.agent.config import ConfigError, available_presets, presets_dir, resolve_config
+from sipp_pomdp.train import BASE_COLUMNS
+
+TINY = ["--task", "goal", "--num-envs", "2", "--set", "ppo.n_steps=64", "--set", "train.checkpoint_every=128",
+        "--no-progress"]
+
+
+def _train(*args, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sipp_pomdp", "train", *args], capture_output=True, text=True,
+                          timeout=600, **kwargs)
+
+
+def _rows(run_dir: Path) -> list[dict]:
+    with open(run_dir / "metrics.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory) -> Path:
+    run_dir = tmp_path_factory.mktemp("runs") / "goal-sipp_replay"
+    result = _train(*TINY, "--agent", "sipp_replay", "--steps", "256", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+    return run_dir
+
+
+def test_short_train_on_goal_writes_every_artifact(short_run):
+    config = yaml.safe_load((short_run / "config.yaml").read_text())
+    assert config["env"] == {"kind": "arena", "name": "goal", "frame_skip": 2, "max_steps": 1000,
+                             "reward": "binary", "quality": "fast", "frame_stack": 4}
+    assert config["agent"]["name"] == "sipp_replay" and config["agent"]["replay"]["enabled"] is True
+    assert config["agent"]["ppo"]["n_steps"] == 64 and config["total_steps"] == 256 and config["num_envs"] == 2
+    rows = _rows(short_run)
+    assert [int(r["live_steps"]) for r in rows] == [128, 256]
+    assert set(BASE_COLUMNS) <= set(rows[0])
+    for key in ("loss", "policy_loss", "value_loss", "entropy", "sps", "replay_fraction", "buffer_size"):
+        assert float(rows[-1][key]) == float(rows[-1][key])  # a number, not empty
+    assert list((short_run / "tb").glob("events.out.tfevents.*"))
+    assert (short_run / "videos").is_dir()
+    steps = sorted(p.name for p in (short_run / "checkpoints").glob("step_*.pt"))
+    assert steps == ["step_000000128.pt", "step_000000256.pt"]
+    for name in ["final.pt", "checkpoints/latest.pt", "checkpoints/step_000000256.pt"]:
+        state = torch.load(short_run / name, weights_only=True)  # tensors and plain Python only
+        assert state["live_steps"] == 256 and state["config"] == config
+    assert not list(short_run.rglob(".*.tmp*"))
+
+
+def test_trained_policy_loads_and_acts(short_run):
+    policy, config = load_policy(short_run)
+    assert config["env"]["name"] == "goal"
+    obs = np.zeros((3, 4, 84, 84, 3), np.uint8)
+    actions = policy.act(obs)
+    assert actions.shape == (3,) and actions.dtype.kind == "i" and ((0 <= actions) & (actions < 9)).all()
+    assert (policy.act(obs, deterministic=True) == policy.act(obs, deterministic=True)).all()
+
+
+def test_existing_run_dir_is_not_overwritten(short_run):
+    before = (short_run / "metrics.csv").read_text()
+    result = _train(*TINY, "--steps", "256", "--run-dir", str(short_run))
+    assert result.returncode == 2 and "--resume" in result.stderr
+    assert (short_run / "metrics.csv").read_text() == before
+
+
+def test_resume_refuses_a_different_config(short_run):
+    result = _train("--resume", str(short_run), "--set", "ppo.lr=0.5", "--no-progress")
+    assert result.returncode == 2
+    assert "different config" in result.stderr and "agent.ppo.lr" in result.stderr
+    result = _train("--resume", str(short_run), "--agent", "ppo", "--no-progress")
+    assert result.returncode == 2 and "agent.replay.enabled" in result.stderr
+
+
+def test_resume_of_a_finished_run_changes_nothing(short_run):
+    before = (short_run / "metrics.csv").read_text()
+    result = _train("--resume", str(short_run), "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert (short_run / "metrics.csv").read_text() == before
+
+
+def test_sigkill_then_resume_gives_one_continuous_metrics_csv(tmp_path):
+    run_dir = tmp_path / "killed"
+    args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
+    proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and proc.poll() is None:
+            if (run_dir / "metrics.csv").exists() and len(_rows(run_dir)) >= 2:
+                break
+            time.sleep(0.2)
+        assert proc.poll() is None, proc.stderr.read().decode()
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == -signal.SIGKILL
+    assert not (run_dir / "final.pt").exists()
+    result = _train("--resume", str(run_dir), "--no-progress")
+    assert result.returncode == 0, result.stderr
+    steps = [int(r["live_steps"]) for r in _rows(run_dir)]
+    assert steps == [128, 256, 384, 512]  # no row lost, none twice
+    assert (run_dir / "metrics.csv").read_text().count("live_steps") == 1
+    assert torch.load(run_dir / "final.pt", weights_only=True)["live_steps"] == 512
+
+
+# ----------------------------------------------------------------- presets and --set
+
+
+def test_presets_name_every_field_once_with_a_comment():
+    for name in ("ppo", "sipp_replay"):
+        text = (presets_dir() / f"{name}.yaml").read_text()
+        for line in text.splitlines():
+            if line.strip() and not line.lstrip().startswith("#") and not line.rstrip().endswith(":"):
+                assert "#" in line, f"{name}.yaml: no comment on {line!r}"
+    assert {"ppo", "sipp_replay"} <= set(available_presets())
+
+
+def test_sipp_replay_is_ppo_plus_replay():
+    ppo = resolve_config("ppo", "arena", "goal_tunnel", 0)
+    sipp = resolve_config("sipp_replay", "arena", "goal_tunnel", 0)
+    assert ppo["agent"]["replay"]["enabled"] is False and sipp["agent"]["replay"]["enabled"] is True
+    sipp["agent"]["replay"]["enabled"] = False
+    sipp["agent"]["name"] = "ppo"
+    assert sipp == ppo
+
+
+def test_paper_values_and_task_overrides():
+    config = resolve_config("sipp_replay", "arena", "goal_tunnel", 0)
+    ppo, replay = config["agent"]["ppo"], config["agent"]["replay"]
+    assert (ppo["gamma"], ppo["gae_lambda"], ppo["vf_coef"], ppo["ent_coef"], ppo["lr"]) == (0.99, 0.95, 0.1, 0.02, 1e-4)
+    assert (ppo["epochs"], ppo["minibatches"], ppo["clip"], ppo["value_clip"]) == (4, 7, 0.15, 0.15)
+    assert (replay["buffer_size"], replay["prob"], replay["threshold"]) == (10, 0.3, 0.0)
+    assert config["env"]["max_steps"] == 1000 and config["env"]["frame_skip"] == 2
+    assert config["total_steps"] == 2_000_000
+    assert resolve_config("sipp_replay", "arena", "goal", 0)["total_steps"] == 1_000_000  # override
+
+
+def test_set_overrides_and_errors():
+    config = resolve_config("ppo", "arena", "goal", 3, sets=["ppo.lr=3e-4", "replay.prob=1", "env.max_steps=50",
+                                                              "ppo.reward_clip=1", "total_steps=1000"])
+    assert config["agent"]["ppo"]["lr"] == 3e-4 and config["agent"]["replay"]["prob"] == 1.0
+    assert config["env"]["max_steps"] == 50 and config["total_steps"] == 1000 and config["seed"] == 3
+    with pytest.raises(ConfigError, match="unknown key"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.learning_rate=1"])
+    with pytest.raises(ConfigError, match="expected a value like"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.epochs=many"])
+    with pytest.raises(ConfigError, match="KEY=VALUE"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.lr"])
+    with pytest.raises(ConfigError, match="must be 'current' or 'zero'"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["replay.logp=one"])
+    with pytest.raises(ConfigError, match="no agent preset named"):
+        resolve_config("nonesuch", "arena", "goal", 0)
