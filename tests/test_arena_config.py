@@ -82,3 +82,19 @@ def test_lenient_skips_unknown_types_with_a_warning():
 def test_missing_file_is_a_clear_error(tmp_path):
     with pytest.raises(ArenaFileError, match="no such arena file"):
         load_arena_config(tmp_path / "nope.yaml")
+
+
+def test_arena_objects_reference_file(animalai_configs):
+    """Every catalogue type in Animal-AI's reference file loads; the rest are named clearly."""
+    path = animalai_configs / "arena-objects.yaml"
+    with pytest.raises(ArenaFileError, match=r"arena-objects.yaml:\d+: arena 0, item \d+ \(SignBoard\)"):
+        load_arena_config(path)
+    with pytest.warns(UserWarning) as caught:
+        config = load_arena_config(path, lenient=True)
+    skipped = {str(w.message).split("'")[1] for w in caught}
+    assert {"SignBoard", "SpawnerButton", "DecoyGoal", "DataZone"} <= skipped
+    loaded = {i.name for i in config.arenas[0].items}
+    assert {"Agent", "Wall", "WallTransparent", "Ramp", "CylinderTunnel", "CylinderTunnelTransparent",
+            "LightBlock", "HeavyBlock", "UBlock", "LBlock", "JBlock", "HollowBox", "GoodGoal",
+            "GoodGoalBounce", "GoodGoalMulti", "GoodGoalMultiBounce", "BadGoal", "BadGoalBounce",
+            "DeathZone", "HotZone"} == loaded

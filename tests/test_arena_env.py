@@ -191,3 +191,61 @@ def test_bad_goal_and_death_zone_end_the_episode():
             if term:
                 break
         assert term and not info["success"] and info["score"] < 0, name
+
+
+def test_bouncing_goal_moves_and_bounces_off_walls():
+    items = AGENT_AT.format(x=5, z=5, r=0) + item("GoodGoalBounce", 20, 32, rot=0)
+    env = ArenaEnv(arena(items))
+    env.reset(seed=0)
+    body = body_of(env, "GoodGoalBounce")
+    zs = []
+    for _ in range(90):
+        env.step(0)
+        zs.append(env.data.xpos[body][1])  # MuJoCo y = arena z
+    assert max(zs) > 35  # it rolled toward +z (its facing direction) ...
+    assert zs[-1] < max(zs) - 3  # ... and came back off the outer wall
+
+
+@pytest.mark.parametrize("name", ["UBlock", "LBlock", "JBlock", "HollowBox"])
+def test_shaped_blocks_build_and_can_be_pushed(name):
+    size = (2, 1, 2) if name == "HollowBox" else (3, 1, 3)
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 14, size=size)))
+    env.reset(seed=0)
+    body = body_of(env, name)
+    start = env.data.xpos[body].copy()
+    for _ in range(40):
+        env.step(FORWARD)
+    assert np.linalg.norm(env.data.xpos[body] - start) > 1.0
+
+
+def test_several_arenas_cycle_in_order_and_info_says_which():
+    text = "!ArenaConfig\narenas:\n" + "".join(
+        f"  {i}: !Arena\n    items:\n" + AGENT_AT.format(x=5 + i, z=5, r=0) for i in range(3))
+    env = ArenaEnv(parse_arena_config(text, "three.yaml"))
+    seen = [env.reset(seed=0)[1]["arena_index"]] + [env.reset()[1]["arena_index"] for _ in range(4)]
+    assert seen == [0, 1, 2, 0, 1]
+    _, info = env.reset(options={"arena_index": 2})
+    assert info["arena_index"] == 2 and info["agent_pos"][0] == pytest.approx(7)
+
+
+def test_hot_zone_costs_a_little_each_step_inside():
+    items = AGENT_AT.format(x=20, z=20, r=0) + item("HotZone", 20, 20, size=(6, 0, 6))
+    env = ArenaEnv(arena(items, t=100), reward="animalai")
+    env.reset(seed=0)
+    _, r_in, *_ = env.step(0)
+    assert r_in < -1.0 / 100  # the step cost and the zone's
+
+
+@pytest.mark.parametrize("task", ["goal", "goal_tunnel"])
+def test_fast_and_high_quality_both_show_the_goal(task):
+    """The rendering fast path must never hide what the task needs."""
+    frames = {}
+    for quality in ("fast", "high"):
+        env = ArenaEnv(sipp_pomdp.envs.resolve_arena(task), quality=quality)
+        # arena 0 of each task starts with the goal in view (through the tunnel's wall for goal_tunnel)
+        obs, _ = env.reset(seed=0, options={"arena_index": 0})
+        frames[quality] = obs
+        env.close()
+    for quality, frame in frames.items():
+        assert goal_mask(frame).sum() >= 2, f"goal not visible with quality={quality}"
+    assert not np.array_equal(frames["fast"], frames["high"])  # the settings do differ

@@ -134,7 +134,8 @@ def build_zone(world, spec, obj: Placed, name: str):
     """A flat floor marking; it never collides, the env tests the agent's footprint."""
     w, _, d = obj.size
     body = _body(world, obj, name)
-    _box(body, (w / 2, d / 2, 0.005), (0, 0, 0.005), ZONE_RGBA[obj.type], contype=0, conaffinity=0)
+    _box(body, (w / 2, d / 2, 0.005), (0, 0, 0.005), ZONE_RGBA[obj.type], contype=0, conaffinity=0,
+         castshadow=False)
     return body
 
 

@@ -186,10 +186,13 @@ class ArenaEnv(gymnasium.Env):
         """Collect goals the agent touches and apply zones; True if the episode ends."""
         data = self.data
         agent = data.xpos[self.world.agent_body]
+        ax, ay, az = float(agent[0]), float(agent[1]), float(agent[2])
         for k, goal in enumerate(self.world.goals):
             if self._eaten[k]:
                 continue
-            if np.linalg.norm(agent - data.xpos[goal.body]) > AGENT_RADIUS + goal.radius + EAT_MARGIN:
+            gx, gy, gz = data.xpos[goal.body]
+            reach = AGENT_RADIUS + goal.radius + EAT_MARGIN
+            if (ax - gx) ** 2 + (ay - gy) ** 2 + (az - gz) ** 2 > reach * reach:
                 continue
             self._eaten[k] = True
             self._score += goal.reward
@@ -205,9 +208,9 @@ class ArenaEnv(gymnasium.Env):
                     self._success = True
                     return True
         for zone in self.world.zones:
-            if agent[2] > AGENT_RADIUS + 0.2:
+            if az > AGENT_RADIUS + 0.2:
                 break  # above the floor (on a ramp or a wall): zones do not act
-            dx, dy = agent[0] - zone.centre[0], agent[1] - zone.centre[1]
+            dx, dy = ax - zone.centre[0], ay - zone.centre[1]
             c, s = math.cos(zone.yaw), math.sin(zone.yaw)
             lx, ly = c * dx + s * dy, -s * dx + c * dy
             if abs(lx) <= zone.half[0] and abs(ly) <= zone.half[1]:
@@ -276,6 +279,7 @@ class ArenaEnv(gymnasium.Env):
         return (90.0 - math.degrees(yaw)) % 360.0
 
     def goal_positions(self) -> np.ndarray:
+        """Positions (arena coordinates, base of the sphere) of the good goals not yet eaten."""
         out = []
         for k, g in enumerate(self.world.goals):
             if g.reward > 0 and not self._eaten[k]:
@@ -284,10 +288,14 @@ class ArenaEnv(gymnasium.Env):
         return np.array(out, dtype=np.float64).reshape(-1, 3)
 
     def _info(self, done: bool) -> dict:
-        goals = self.goal_positions()
         agent = self.agent_position
-        if len(goals):
-            goal = goals[np.argmin(np.linalg.norm(goals - agent, axis=1))]
+        goals = self.goal_positions() if len(self.world.goals) > 1 or self._eaten.any() else None
+        if goals is None and self.world.goals and self.world.goals[0].reward > 0:
+            g = self.world.goals[0]
+            p = self.data.xpos[g.body]
+            goal = np.array([p[0], p[2] - g.radius, p[1]])
+        elif goals is not None and len(goals):
+            goal = goals[np.argmin(((goals - agent) ** 2).sum(axis=1))]
         else:
             goal = np.full(3, np.nan)
         passed = None

@@ -16,6 +16,8 @@ import numpy as np
 
 from sipp_pomdp.arena import gl
 
+_current: "ArenaRenderer | None" = None  # the renderer whose GL context is current in this process
+
 
 def _render_assets_key(model: mujoco.MjModel) -> str:
     h = hashlib.blake2b(digest_size=16)
@@ -28,7 +30,9 @@ def _render_assets_key(model: mujoco.MjModel) -> str:
 
 class ArenaRenderer:
     def __init__(self, max_width: int, max_height: int):
+        global _current
         self.gl_context, self.backend = gl.create_context(max_width, max_height)
+        _current = self  # create_context leaves the new context current
         self._mjr: mujoco.MjrContext | None = None
         self._assets_key: str | None = None
         self._scene: mujoco.MjvScene | None = None
@@ -37,12 +41,12 @@ class ArenaRenderer:
         self._perturb = mujoco.MjvPerturb()
         self._camera = mujoco.MjvCamera()
         self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
-        self._buffers: dict[tuple[int, int], np.ndarray] = {}
+        self._buffers: dict[tuple[int, int], tuple[mujoco.MjrRect, np.ndarray]] = {}
         self.contexts_built = 0  # how many MjrContexts this renderer has made (tests check reuse)
 
     def set_model(self, model: mujoco.MjModel) -> None:
         """Point the renderer at a (new) model, rebuilding GPU assets only if they differ."""
-        self.gl_context.make_current()
+        self._make_current()
         key = _render_assets_key(model)
         if self._mjr is None or key != self._assets_key:
             if self._mjr is not None:
@@ -55,21 +59,32 @@ class ArenaRenderer:
             self._scene = mujoco.MjvScene(model, maxgeom=max(500, 2 * model.ngeom + 50))
         self._model = model
 
+    def _make_current(self) -> None:
+        """Switch GL contexts only when another renderer in this process used its own."""
+        global _current
+        if _current is not self:
+            self.gl_context.make_current()
+            _current = self
+
     def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int) -> np.ndarray:
         """An RGB uint8 (height, width, 3) image, top row first."""
-        self.gl_context.make_current()
+        self._make_current()
         self._camera.fixedcamid = camera_id
         mujoco.mjv_updateScene(self._model, data, self._option, self._perturb, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
-        viewport = mujoco.MjrRect(0, 0, width, height)
+        target = self._buffers.get((width, height))
+        if target is None:
+            target = self._buffers[(width, height)] = (
+                mujoco.MjrRect(0, 0, width, height), np.empty((height, width, 3), dtype=np.uint8))
+        viewport, buf = target
         mujoco.mjr_render(viewport, self._scene, self._mjr)
-        buf = self._buffers.get((width, height))
-        if buf is None:
-            buf = self._buffers[(width, height)] = np.empty((height, width, 3), dtype=np.uint8)
         mujoco.mjr_readPixels(buf, None, viewport, self._mjr)
         return buf[::-1].copy()
 
     def close(self) -> None:
+        global _current
+        if _current is self:
+            _current = None
         if self._mjr is not None:
             self._mjr.free()
             self._mjr = None

@@ -99,7 +99,7 @@ def _add_arena_shell(spec, world_body):
     half = ARENA_SIZE / 2
     world_body.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[half + 1, half + 1, 0.1],
                         pos=[half, half, 0], rgba=list(FLOOR_RGBA),
-                        friction=[FLOOR_FRICTION, 0.005, 0.0001])
+                        friction=[FLOOR_FRICTION, 0.005, 0.0001], castshadow=False)  # no shadow acne
     h = OUTER_WALL_HEIGHT / 2
     for i, (pos, size) in enumerate([
         ([half, -0.5, h], [half + 1, 0.5, h]), ([half, ARENA_SIZE + 0.5, h], [half + 1, 0.5, h]),
@@ -129,8 +129,9 @@ def _configure(spec, quality: str):
         vis.quality.shadowsize = 0
         vis.quality.offsamples = 0
     else:  # "high": shadows and 4x multisampling, for videos and figures
-        vis.quality.shadowsize = 2048
+        vis.quality.shadowsize = 4096
         vis.quality.offsamples = 4
+        vis.map.shadowclip = 0.8  # the shadow map covers the arena, no more
     spec.stat.extent = ARENA_SIZE
     spec.stat.center = [ARENA_SIZE / 2, ARENA_SIZE / 2, 0]
 
