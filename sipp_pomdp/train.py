@@ -231,19 +231,6 @@ def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int):
     return videos
 
 
-def auto_threads() -> int:
-    """Torch threads for the update: the CPU cores not already busy. On a shared
-    machine a thread more than there are free cores makes every op wait for a
-    descheduled thread (measured here: 2 threads on 2 busy cores ran the
-    update 6x slower than 1)."""
-    cores = os.cpu_count() or 1
-    try:
-        busy = round(os.getloadavg()[0])
-    except OSError:
-        busy = 0
-    return max(1, min(cores, cores - busy))
-
-
 def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, progress: bool = True,
           video_every: int = 0) -> dict:
     """Train until ``config['total_steps']`` live steps; returns the last metrics row."""
@@ -277,7 +264,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
     ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
-              update_threads=tcfg["torch_threads"] or auto_threads())
+              update_threads=tcfg["torch_threads"] or None)
     restarts, wall_time = 0, 0.0
     if state is not None:
         ppo.load_state_dict(state["ppo"])

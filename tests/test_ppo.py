@@ -121,17 +121,17 @@ def _agent_config(**sets):
 def test_replay_fraction_approaches_epsilon_and_live_steps_exclude_replays():
     torch.manual_seed(0)
     CountingEnv.calls = 0
-    cfg = _agent_config(**{"ppo.n_steps": 50, "replay.buffer_size": 2, "replay.prob": 0.3})
-    ppo = PPO([lambda: _counting_fixed_length(5)] * 4, cfg, seed=0)
+    cfg = _agent_config(**{"ppo.n_steps": 20, "replay.buffer_size": 2, "replay.prob": 0.3})
+    ppo = PPO([lambda: _counting_fixed_length(2)] * 4, cfg, seed=0)
     ppo.start([0, 1, 2, 3])
     fractions = []
     for _ in range(12):
         stats = ppo.collect()
-        assert stats["live_steps"] + stats["replayed_steps"] == 50 * 4
-        assert len(ppo.buffer) == 2  # every 5-step episode succeeds, so it fills in the first rollout
+        assert stats["live_steps"] + stats["replayed_steps"] == 20 * 4
+        assert len(ppo.buffer) == 2  # every 2-step episode succeeds, so it fills in the first rollout
         fractions.append(stats["replay_fraction"])
     assert CountingEnv.calls == ppo.live_steps  # replayed steps never step an env
-    assert ppo.live_steps + ppo.replayed_steps == 12 * 50 * 4
+    assert ppo.live_steps + ppo.replayed_steps == 12 * 20 * 4
     assert np.mean(fractions[1:]) == pytest.approx(0.3, abs=0.06)
 
 
@@ -205,3 +205,30 @@ def test_time_limit_bootstraps_from_the_final_observation():
         final_value = ppo.model(torch.from_numpy(final_obs[None]))[1].item()
     assert s.rewards[2, 0].item() == pytest.approx(0.99 * final_value, rel=1e-5)
     assert s.rewards[0, 0].item() == 0.0
+
+
+def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
+    torch.manual_seed(5)
+    cfg = _agent_config(**{"ppo.n_steps": 16, "ppo.epochs": 1, "rnd.enabled": "true", "rnd.init_steps": 8, "replay.prob": 0.5})
+    ppo = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=5)
+    ppo.start([0, 1])
+    assert ppo.live_steps == 16  # the random warm-up steps are interactions
+    assert float(ppo.rnd.obs_count) > 16
+    for _ in range(2):
+        stats = ppo.collect()
+        ppo.compute_advantages()
+        losses = ppo.update()
+    assert stats["intrinsic_reward"] > 0 and ppo.storage.rewards_int.abs().sum() > 0
+    assert ppo.storage.replayed.any()  # replayed steps get intrinsic rewards from the current predictor too
+    assert {"value_loss_int", "rnd_loss"} <= set(losses)
+    # a weights_only checkpoint restores the RND statistics and reward normaliser
+    import io
+
+    blob = io.BytesIO()
+    torch.save(ppo.state_dict(), blob)
+    blob.seek(0)
+    other = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=9)
+    other.load_state_dict(torch.load(blob, weights_only=True))
+    assert torch.equal(other.rnd.obs_mean, ppo.rnd.obs_mean)
+    assert other.reward_normalizer.var == ppo.reward_normalizer.var
+    assert other.live_steps == ppo.live_steps and len(other.buffer) == len(ppo.buffer)

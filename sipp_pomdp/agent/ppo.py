@@ -21,6 +21,7 @@ apart from ``live_steps``, the budget and every x-axis.
 
 from __future__ import annotations
 
+import os
 from typing import Callable
 
 import gymnasium as gym
@@ -35,6 +36,20 @@ from sipp_pomdp.agent.storage import RolloutStorage
 
 
 # --------------------------------------------------------------------------- math
+
+
+def auto_threads() -> int:
+    """Torch threads for the update: the CPU cores not already busy. On a shared
+    machine a thread more than there are free cores makes every op wait for a
+    descheduled thread (measured here: 2 threads on 2 busy cores ran the
+    update 6x slower than 1)."""
+    cores = os.cpu_count() or 1
+    try:
+        busy = round(os.getloadavg()[0])
+    except OSError:
+        busy = 0
+    return max(1, min(cores, cores - busy))
+
 
 
 def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,
@@ -113,8 +128,9 @@ class PPO:
         self.device = torch.device(device)
         # Collection runs the network on N observations between env steps: one
         # thread is fastest there (more only spin and wait); the update's
-        # minibatches use ``update_threads`` (default: torch's current setting).
-        self.update_threads = update_threads or torch.get_num_threads()
+        # minibatches use ``update_threads`` (default: the free cores).
+        self.update_threads = update_threads or auto_threads()
+        torch.set_num_threads(self.update_threads)
         self.envs = EnvSlots(env_fns)
         self.num_envs = self.envs.num_envs
         self.obs_shape = tuple(self.envs.single_observation_space.shape)
