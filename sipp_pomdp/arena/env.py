@@ -238,7 +238,7 @@ class ArenaEnv(gymnasium.Env):
     def _observe(self) -> np.ndarray:
         if is_dark(self._frame, self._arena.blackouts):
             return np.zeros(self.observation_space.shape, dtype=np.uint8)
-        return self._renderer.render(self.data, self.world.eye_camera, self.size, self.size)
+        return self._renderer.render(self.data, self.world.eye_camera, self.size, self.size, eye=True)
 
     def render(self):
         if self.render_mode != "rgb_array" or self.world is None:
@@ -248,7 +248,7 @@ class ArenaEnv(gymnasium.Env):
         return self.render_first_person(self.render_size)
 
     def render_first_person(self, size: int = 256) -> np.ndarray:
-        return self._renderer.render(self.data, self.world.eye_camera, size, size)
+        return self._renderer.render(self.data, self.world.eye_camera, size, size, eye=True)
 
     def render_overhead(self, size: int = 256) -> np.ndarray:
         """Top-down orthographic view of the whole 40 x 40 arena (1 unit of margin)."""

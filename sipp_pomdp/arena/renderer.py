@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from sipp_pomdp.arena import gl
+from sipp_pomdp.arena.world import AGENT_GEOM_GROUP
 
 _current: "ArenaRenderer | None" = None  # the renderer whose GL context is current in this process
 
@@ -38,6 +39,8 @@ class ArenaRenderer:
         self._scene: mujoco.MjvScene | None = None
         self._model: mujoco.MjModel | None = None
         self._option = mujoco.MjvOption()
+        self._option_eye = mujoco.MjvOption()
+        self._option_eye.geomgroup[AGENT_GEOM_GROUP] = 0
         self._perturb = mujoco.MjvPerturb()
         self._camera = mujoco.MjvCamera()
         self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
@@ -66,11 +69,13 @@ class ArenaRenderer:
             self.gl_context.make_current()
             _current = self
 
-    def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int) -> np.ndarray:
-        """An RGB uint8 (height, width, 3) image, top row first."""
+    def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int,
+               eye: bool = False) -> np.ndarray:
+        """An RGB uint8 (height, width, 3) image, top row first; ``eye`` hides the agent's ball."""
         self._make_current()
         self._camera.fixedcamid = camera_id
-        mujoco.mjv_updateScene(self._model, data, self._option, self._perturb, self._camera,
+        mujoco.mjv_updateScene(self._model, data, self._option_eye if eye else self._option,
+                               self._perturb, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
         target = self._buffers.get((width, height))
         if target is None:

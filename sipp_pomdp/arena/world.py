@@ -35,6 +35,8 @@ FLOOR_RGBA = (0.62, 0.58, 0.52, 1.0)
 OUTER_WALL_RGBA = (0.55, 0.6, 0.68, 1.0)
 MAX_RENDER_SIZE = 1024  # largest offscreen image (overhead views for videos)
 
+AGENT_GEOM_GROUP = 3  # the eye camera does not draw the agent's own ball (its eye is inside it)
+
 # Camera frame for a body looking along +x with +z up: camera x = -y, y = +z, -z = +x.
 _EYE_QUAT = [0.5, 0.5, -0.5, -0.5]
 
@@ -80,7 +82,7 @@ def _add_agent(world_body, agent: Placed):
     # Frictionless contact (condim 1, priority over everything): the agent glides,
     # climbs ramps by its push alone, and the velocity servo does all the braking.
     body.add_geom(name="agent_ball", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[AGENT_RADIUS, 0, 0],
-                  mass=AGENT_MASS, rgba=[0.25, 0.35, 0.8, 1], condim=1, priority=1)
+                  mass=AGENT_MASS, rgba=[0.25, 0.35, 0.8, 1], condim=1, priority=1, group=AGENT_GEOM_GROUP)
     body.add_camera(name="eye", pos=[EYE_FORWARD, 0, EYE_HEIGHT], quat=_EYE_QUAT, fovy=FOVY)
     return body
 

@@ -50,7 +50,7 @@ def _raw_rate(env, steps: int) -> float:
     r = env._renderer  # noqa: SLF001 - the same GL and MjrContext the env uses
     r.gl_context.make_current()
     scene, ctx = r._scene, r._mjr  # noqa: SLF001
-    option, perturb = mujoco.MjvOption(), mujoco.MjvPerturb()
+    option, perturb = r._option_eye, mujoco.MjvPerturb()  # noqa: SLF001 - the env's eye settings
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
     cam.fixedcamid = env.world.eye_camera
