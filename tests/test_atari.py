@@ -172,3 +172,57 @@ def test_bad_input_is_rejected():
         make_atari_vector_env("Gravitar", 0, seed=0)
     with pytest.raises(ValueError, match="backend"):
         make_atari_vector_env("Gravitar", 1, seed=0, backend="envpool")
+
+
+def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_path, monkeypatch):
+    """`sipp-pomdp train --atari ... --agent atari_rnd_sipp`, shrunk to seconds: every artifact of
+    a run directory, RND's metrics, REPLAY of the best episode, raw scores as episode_return."""
+    import csv
+    import functools
+
+    import yaml
+
+    from sipp_pomdp import atari
+    from sipp_pomdp.agent import load_policy
+    from sipp_pomdp.agent.config import resolve_config
+    from sipp_pomdp.train import train
+
+    # 50-step episodes, so that many finish in a short run (and score: random Asterix always does)
+    monkeypatch.setattr(atari, "make_atari_env",
+                        functools.partial(atari.make_atari_env, protocol=AtariProtocol(max_frames_per_episode=200)))
+    config = resolve_config("atari_rnd_sipp", "atari", "Asterix", seed=0, total_steps=256, num_envs=2,
+                            sets=["ppo.n_steps=32", "rnd.init_steps=8", "train.checkpoint_every=128",
+                                  "replay.prob=0.5"])
+    run_dir = tmp_path / "run"
+    last = train(config, run_dir, progress=False)
+
+    stored = yaml.safe_load((run_dir / "config.yaml").read_text())
+    assert stored["env"] == {"kind": "atari", "name": "Asterix"}
+    assert stored["agent"]["name"] == "atari_rnd_sipp" and stored["agent"]["rnd"]["enabled"]
+    with open(run_dir / "metrics.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) >= 4 and int(rows[-1]["live_steps"]) >= 256
+    for column in ("episode_return", "sps", "replay_fraction", "buffer_size", "intrinsic_reward",
+                   "value_loss_int", "rnd_loss"):
+        assert column in rows[0]
+    assert all(r["success_rate"] == "" for r in rows)  # no success on Atari
+    assert all(float(r["intrinsic_reward"]) > 0 for r in rows)
+    scores = [float(r["episode_return"]) for r in rows if r["episode_return"]]
+    assert scores and max(scores) > 50  # raw game scores (50 a fruit), not clipped rewards
+    assert int(rows[-1]["buffer_size"]) == 1  # the imitation buffer holds one episode on Atari
+    assert any(float(r["replay_fraction"]) > 0 for r in rows)
+    assert last["live_steps"] == int(rows[-1]["live_steps"])
+
+    assert list((run_dir / "tb").glob("events.out.tfevents.*"))
+    periodic = sorted(p.name for p in (run_dir / "checkpoints").glob("step_*.pt"))
+    assert len(periodic) >= 2 and periodic[-1] == f"step_{int(rows[-1]['live_steps']):09d}.pt"
+    assert (run_dir / "checkpoints" / "latest.pt").is_file()
+    assert (run_dir / "final.pt").is_file() and (run_dir / "videos").is_dir()
+
+    policy, loaded = load_policy(run_dir)
+    assert loaded["agent"]["name"] == "atari_rnd_sipp"
+    env = make_atari_vector_env("Asterix", 2, seed=1)
+    obs, _ = env.reset()
+    actions = policy.act(obs)
+    assert actions.shape == (2,) and ((0 <= actions) & (actions < env.single_action_space.n)).all()
+    env.close()

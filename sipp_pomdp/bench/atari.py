@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -38,7 +39,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="timed training iterations (rollout + update) per configuration (default: 3)")
     parser.add_argument("--n-steps", type=int, default=None,
                         help="override the preset's ppo.n_steps (rollout length per env)")
-    parser.add_argument("--threads", type=int, default=0, help="torch threads; 0 = torch's default")
+    parser.add_argument("--threads", type=int, default=0,
+                        help="torch threads for the update; 0 = the trainer's default (the free cores)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=None,
                         help="also write the results as CSV (.csv) or JSON (.json)")
@@ -90,15 +92,16 @@ def measure_single_envs(game: str, num_envs: int, seconds: float, seed: int) -> 
 
 
 def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed: int,
-                     n_steps: int | None = None) -> tuple[float, dict]:
-    """Live steps/s of the agent's collect + advantages + update, after one warm-up iteration."""
+                     n_steps: int | None = None, threads: int | None = None) -> tuple[float, int]:
+    """Live steps/s of the agent's collect + advantages + update, after one warm-up
+    iteration -> (steps/s, torch threads the update used)."""
     from sipp_pomdp.agent.config import resolve_config
     from sipp_pomdp.agent.environments import make_env_fns, training_seeds
     from sipp_pomdp.agent.ppo import PPO
 
     sets = [f"ppo.n_steps={n_steps}"] if n_steps else []
     config = resolve_config(agent, "atari", game, seed, num_envs=num_envs, sets=sets)
-    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed)
+    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed, update_threads=threads)
     try:
         ppo.start(training_seeds(seed, num_envs), rnd_warm_up=False)
 
@@ -110,9 +113,9 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
         iteration()  # untimed: first allocations and torch's kernel choices
         live_before, start = ppo.live_steps, time.perf_counter()
         for _ in range(iterations):
-            stats = iteration()
+            iteration()
         elapsed = time.perf_counter() - start
-        return (ppo.live_steps - live_before) / elapsed, {k: float(v) for k, v in stats.items()}
+        return (ppo.live_steps - live_before) / elapsed, ppo.update_threads
     finally:
         ppo.close()
 
@@ -130,21 +133,22 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    if args.threads > 0:
-        torch.set_num_threads(args.threads)
-    print(f"bench atari: {args.game}, agent {args.agent}, torch {torch.__version__} with "
-          f"{torch.get_num_threads()} threads; agent steps/s (4 frames each)", flush=True)
+    print(f"bench atari: {args.game}, agent {args.agent}, torch {torch.__version__}, {os.cpu_count()} cores "
+          f"(load average {os.getloadavg()[0]:.1f}); agent steps/s (4 frames each)", flush=True)
     rows = []
     for n in args.envs:
         vector = measure_vector_env(args.game, n, args.env_seconds, args.seed)
         single = measure_single_envs(args.game, n, args.env_seconds, args.seed)
-        train, _ = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps)
-        row = {"game": args.game, "agent": args.agent, "num_envs": n, "vector_env_sps": round(vector, 1),
+        train, threads = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps,
+                                          args.threads or None)
+        row = {"game": args.game, "agent": args.agent, "num_envs": n, "update_threads": threads,
+               "vector_env_sps": round(vector, 1),
                "single_envs_sps": round(single, 1), "train_sps": round(train, 1),
                "train_over_vector_env": round(train / vector, 4)}
         rows.append(row)
         print(f"  {n:3d} envs: vector env {vector:8.0f}/s   single envs {single:8.0f}/s   "
-              f"training {train:7.1f}/s   training / vector env = {train / vector:.3f}", flush=True)
+              f"training {train:7.1f}/s ({threads} update threads)   training / vector env = {train / vector:.3f}",
+              flush=True)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         if args.out.suffix == ".json":
