@@ -47,6 +47,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its last checkpoint")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override any config field, e.g. --set ppo.lr=3e-4 (repeatable)")
+    parser.add_argument("--env-workers", type=int, metavar="N",
+                        help="processes stepping the envs; 0 = in the training process "
+                             "(default: one per CPU core, at most --num-envs)")
     parser.add_argument("--video-every", type=int, default=0, metavar="N",
                         help="record an episode video into RUN/videos every N live steps (0 = never)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -57,8 +60,11 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         config, run_dir, resume = _config_from_args(args)
+        workers = args.env_workers
+        if workers is None:
+            workers = min(config["num_envs"], os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else 0
         train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
-              video_every=args.video_every)
+              video_every=args.video_every, env_workers=workers)
     except (ConfigError, RunDirError) as exc:
         print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
         return 2
@@ -232,7 +238,7 @@ def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int):
 
 
 def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, progress: bool = True,
-          video_every: int = 0) -> dict:
+          video_every: int = 0, env_workers: int = 0) -> dict:
     """Train until ``config['total_steps']`` live steps; returns the last metrics row."""
     import numpy as np
     import torch
@@ -264,7 +270,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
     ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
-              update_threads=tcfg["torch_threads"] or None)
+              update_threads=tcfg["torch_threads"] or None, env_workers=env_workers)
     restarts, wall_time = 0, 0.0
     if state is not None:
         ppo.load_state_dict(state["ppo"])

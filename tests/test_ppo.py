@@ -232,3 +232,25 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
     assert torch.equal(other.rnd.obs_mean, ppo.rnd.obs_mean)
     assert other.reward_normalizer.var == ppo.reward_normalizer.var
     assert other.live_steps == ppo.live_steps and len(other.buffer) == len(ppo.buffer)
+
+
+def test_env_worker_processes_step_like_in_process_slots():
+    import functools
+
+    from sipp_pomdp.agent.slots import EnvSlots, ProcessEnvSlots
+
+    fns = [functools.partial(make_stacked, goal=3, max_steps=7)] * 3
+    local, workers = EnvSlots(fns), ProcessEnvSlots(fns, workers=2)
+    try:
+        assert np.array_equal(local.reset([1, 2, 3]), workers.reset([1, 2, 3]))
+        rng = np.random.default_rng(0)
+        for _ in range(30):
+            actions = {i: int(rng.integers(9)) for i in range(3) if rng.random() < 0.7}  # some slots paused
+            a, b = local.step_many(actions), workers.step_many(actions)
+            assert a.keys() == b.keys() == actions.keys()
+            for i in a:
+                assert np.array_equal(a[i].obs, b[i].obs) and (a[i].reward, a[i].terminated, a[i].truncated) == (
+                    b[i].reward, b[i].terminated, b[i].truncated)
+                assert (a[i].final_obs is None) == (b[i].final_obs is None)
+    finally:
+        workers.close()

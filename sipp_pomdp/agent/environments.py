@@ -10,6 +10,7 @@ uses the fixed seeds ``EVAL_SEED_BASE + k`` >= 2**31, so the two never meet.
 
 from __future__ import annotations
 
+import functools
 from typing import Callable
 
 import numpy as np
@@ -18,28 +19,30 @@ EVAL_SEED_BASE = 2**31
 ARENA_KWARGS = ("frame_skip", "max_steps", "reward", "quality")
 
 
-def make_env_fn(env_config: dict, render_mode: str | None = None) -> Callable:
-    """A zero-argument factory of one frame-stacked env for ``env_config``."""
+def make_env(env_config: dict, render_mode: str | None = None):
+    """One frame-stacked env for ``env_config`` (a module-level function, so
+    factories pickle into env worker processes)."""
     kind, name = env_config["kind"], env_config["name"]
     if kind == "arena":
-        def make():
-            import gymnasium as gym
+        import gymnasium as gym
 
-            from sipp_pomdp.envs import make_env
+        from sipp_pomdp.envs import make_env as make_arena_env
 
-            kwargs = {k: env_config[k] for k in ARENA_KWARGS if k in env_config}
-            env = make_env(name, render_mode=render_mode, **kwargs)
-            return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack", 4), padding_type="reset")
-        return make
+        kwargs = {k: env_config[k] for k in ARENA_KWARGS if k in env_config}
+        env = make_arena_env(name, render_mode=render_mode, **kwargs)
+        return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack", 4), padding_type="reset")
     if kind == "atari":
-        def make():
-            from sipp_pomdp import atari
+        from sipp_pomdp.atari import make_atari_env
 
-            if not hasattr(atari, "make_atari_env"):
-                raise RuntimeError("sipp_pomdp.atari has no make_atari_env(game) for single, stackable Atari envs")
-            return atari.make_atari_env(name)
-        return make
+        return make_atari_env(name)
     raise ValueError(f"unknown env kind {kind!r}; expected 'arena' or 'atari'")
+
+
+def make_env_fn(env_config: dict, render_mode: str | None = None) -> Callable:
+    """A picklable zero-argument factory of one frame-stacked env."""
+    if env_config["kind"] not in ("arena", "atari"):
+        raise ValueError(f"unknown env kind {env_config['kind']!r}; expected 'arena' or 'atari'")
+    return functools.partial(make_env, dict(env_config), render_mode)
 
 
 def make_env_fns(env_config: dict, num_envs: int, render_mode: str | None = None) -> list[Callable]:

@@ -1,0 +1,140 @@
+"""Learning benchmark: PPO vs SIPP-REPLAY on the goal task, 3 seeds each.
+
+The paper's claim to test: REPLAY learns faster than PPO at equal live steps.
+Runs go one at a time, interleaved (ppo seed 0, sipp_replay seed 0, ppo seed
+1, ...) so that a benchmark stopped early still compares like with like.
+Each run is ``sipp-pomdp train`` with the same live-step budget; a run that
+passes ``--time-limit`` is stopped (SIGTERM) and continued with --resume the
+next time this script is started, so the benchmark can be spread over
+several sittings. At the end (or with --summary-only) it prints, per agent,
+the success rate at a few live-step marks and the final success (mean of
+the episodes in each run's last 10% of steps) as mean +- std over seeds, and
+writes curves and tables with ``sipp-pomdp report``.
+
+    nice -n 19 python benchmarks/learning_goal.py --out runs/learning_goal --steps 100000
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+AGENTS = ("ppo", "sipp_replay")
+
+
+def run_dir(out: Path, agent: str, seed: int) -> Path:
+    return out / f"goal-{agent}-seed{seed}"
+
+
+def train(out: Path, agent: str, seed: int, steps: int, num_envs: int, time_limit: float, extra: list[str]) -> str:
+    """Start or continue one run; returns 'done', 'stopped' or 'failed'."""
+    rd = run_dir(out, agent, seed)
+    if (rd / "final.pt").exists():
+        return "done"
+    cmd = [sys.executable, "-m", "sipp_pomdp", "train", "--no-progress"]
+    if (rd / "config.yaml").exists():
+        cmd += ["--resume", str(rd)]
+    else:
+        cmd += ["--task", "goal", "--agent", agent, "--seed", str(seed), "--steps", str(steps),
+                "--num-envs", str(num_envs), "--run-dir", str(rd), *extra]
+    print(f"[{time.strftime('%H:%M:%S')}] {' '.join(cmd[3:])}", flush=True)
+    proc = subprocess.Popen(cmd)
+    try:
+        proc.wait(timeout=time_limit)
+    except subprocess.TimeoutExpired:
+        proc.terminate()
+        proc.wait()
+        return "stopped"
+    return "done" if proc.returncode == 0 else "failed"
+
+
+def read_curve(rd: Path) -> list[tuple[int, float, int]]:
+    """(live_steps, success_rate, new_episodes) rows that have episodes."""
+    path = rd / "metrics.csv"
+    if not path.exists():
+        return []
+    rows = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            if r.get("success_rate") not in ("", None) and int(r["new_episodes"] or 0) > 0:
+                rows.append((int(r["live_steps"]), float(r["success_rate"]), int(r["new_episodes"])))
+    return rows
+
+
+def success_between(curve, lo: float, hi: float) -> float | None:
+    """Episode-weighted success rate of the rows with lo < live_steps <= hi."""
+    sel = [(s, n) for step, s, n in curve if lo < step <= hi]
+    total = sum(n for _, n in sel)
+    return sum(s * n for s, n in sel) / total if total else None
+
+
+def mean_std(values: list[float]) -> str:
+    if not values:
+        return "-"
+    m = sum(values) / len(values)
+    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else float("nan")
+    return f"{m:.3f} +- {sd:.3f} (n={len(values)})"
+
+
+def summarize(out: Path, seeds: list[int], steps: int, marks: int = 4) -> dict:
+    summary = {}
+    for agent in AGENTS:
+        runs = {s: read_curve(run_dir(out, agent, s)) for s in seeds}
+        reached = {s: max((step for step, _, _ in c), default=0) for s, c in runs.items()}
+        finals, bins = [], {}
+        for s, curve in runs.items():
+            if reached[s] >= steps:
+                finals.append(success_between(curve, 0.9 * steps, steps))
+        for k in range(1, marks + 1):
+            lo, hi = (k - 1) * steps / marks, k * steps / marks
+            vals = [v for c in runs.values() if (v := success_between(c, lo, hi)) is not None]
+            bins[f"{int(lo)}-{int(hi)}"] = vals
+        summary[agent] = {"reached": reached, "final": [f for f in finals if f is not None], "bins": bins}
+    return summary
+
+
+def print_summary(summary: dict, steps: int) -> None:
+    print(f"\nsuccess rate on goal (episode-weighted, mean +- std over seeds), budget {steps} live steps")
+    for agent, s in summary.items():
+        print(f"{agent}: live steps reached per seed {s['reached']}")
+        for span, vals in s["bins"].items():
+            print(f"  steps {span:>15s}: {mean_std(vals)}")
+        print(f"  final (last 10%): {mean_std(s['final'])}")
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", default="runs/learning_goal", help="where the runs go")
+    parser.add_argument("--steps", type=int, default=100_000, help="live-step budget per run")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--num-envs", type=int, default=8)
+    parser.add_argument("--time-limit", type=float, default=600, help="seconds per run per sitting (default 600)")
+    parser.add_argument("--summary-only", action="store_true", help="do not train; summarise what is there")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="passed to train")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    # checkpoints often enough that a run stopped at --time-limit loses little when resumed
+    extra = ["--set", "train.checkpoint_every=10000"] + [x for item in args.set for x in ("--set", item)]
+    if not args.summary_only:
+        for seed in args.seeds:
+            for agent in AGENTS:
+                status = train(out, agent, seed, args.steps, args.num_envs, args.time_limit, extra)
+                print(f"[{time.strftime('%H:%M:%S')}] {agent} seed {seed}: {status}", flush=True)
+    summary = summarize(out, args.seeds, args.steps)
+    print_summary(summary, args.steps)
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    runs = [str(run_dir(out, a, s)) for a in AGENTS for s in args.seeds if (run_dir(out, a, s) / "metrics.csv").exists()]
+    if runs:
+        subprocess.run([sys.executable, "-m", "sipp_pomdp", "report", *runs, "--out", str(out / "report")])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
