@@ -39,6 +39,7 @@ import csv
 import math
 import os
 import sys
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -265,24 +266,11 @@ def aligned_curves(runs: list[Run], grid: np.ndarray, smooth_window: int = 1):
     """(mean, std, count) across runs at each grid point; std is 0 where fewer than 2 runs."""
     stack = np.vstack([interpolate_on_grid(r, grid, smooth_window) for r in runs])
     count = np.isfinite(stack).sum(axis=0)
-    with np.errstate(invalid="ignore"), _quiet_nan_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # an all-NaN column is NaN on purpose: no run got there
         mean = np.nanmean(stack, axis=0)
         std = np.where(count >= 2, np.nanstd(stack, axis=0, ddof=1), 0.0)
     return mean, std, count
-
-
-class _quiet_nan_warnings:
-    """nanmean of an all-NaN column is NaN on purpose (no run reached that step)."""
-
-    def __enter__(self):
-        import warnings
-
-        self._ctx = warnings.catch_warnings()
-        self._ctx.__enter__()
-        warnings.simplefilter("ignore", category=RuntimeWarning)
-
-    def __exit__(self, *exc):
-        return self._ctx.__exit__(*exc)
 
 
 def final_value(run: Run, fraction: float) -> float:
