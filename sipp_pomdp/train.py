@@ -255,7 +255,14 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         raise RunDirError(f"--device {device}: CUDA is not available here")
 
     state = None
-    if resume:
+    restart_in_place = resume and not (run_dir / "checkpoints" / "latest.pt").exists()
+    if restart_in_place:  # killed before its first checkpoint, so before any metrics row: start over
+        if config_diff(read_run_config(run_dir), config):
+            raise RunDirError(f"{run_dir}: config.yaml differs from the config to resume")
+        (run_dir / "checkpoints").mkdir(exist_ok=True)
+        (run_dir / "videos").mkdir(exist_ok=True)
+        torch.manual_seed(config["seed"])
+    elif resume:
         stored = read_run_config(run_dir)
         state = checkpoint.load(run_dir / "checkpoints" / "latest.pt")
         diff = config_diff(stored, state["config"]) or config_diff(stored, config)
@@ -276,8 +283,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         ppo.load_state_dict(state["ppo"])
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
     columns = BASE_COLUMNS + (RND_COLUMNS if ppo.rnd is not None else [])
-    if state is not None:
-        _truncate_metrics(run_dir / "metrics.csv", columns, ppo.live_steps)
+    if state is not None or restart_in_place:
+        _truncate_metrics(run_dir / "metrics.csv", columns, ppo.live_steps if state is not None else -1)
     ppo.start(training_seeds(config["seed"], config["num_envs"], restarts), rnd_warm_up=state is None)
     log = MetricsLog(run_dir, columns, purge_after=ppo.live_steps if state is not None else None)
     if state is None:  # so that a run killed before its first periodic checkpoint can resume

@@ -119,6 +119,18 @@ def test_sigkill_then_resume_gives_one_continuous_metrics_csv(tmp_path):
     assert torch.load(run_dir / "final.pt", weights_only=True)["live_steps"] == 512
 
 
+def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_it_over(tmp_path):
+    run_dir = tmp_path / "early"
+    config = resolve_config("ppo", "arena", "goal", 0, total_steps=128, num_envs=2,
+                            sets=["ppo.n_steps=64", "ppo.epochs=1"])
+    run_dir.mkdir()
+    (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))  # all a kill may leave
+    result = _train("--resume", str(run_dir), "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert [int(r["live_steps"]) for r in _rows(run_dir)] == [128]
+    assert (run_dir / "final.pt").exists()
+
+
 # ----------------------------------------------------------------- presets and --set
 
 
