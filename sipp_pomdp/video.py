@@ -221,14 +221,17 @@ class EnvSpec:
 
 
 class RandomPolicy:
-    """Uniformly random actions, seeded; has the act() of a loaded policy."""
+    """Uniformly random actions; has the act() of a loaded policy (``rngs``: one generator per row)."""
 
     def __init__(self, n_actions: int, seed: int = 0):
         self.n_actions = n_actions
         self.rng = np.random.default_rng(seed)
 
-    def act(self, obs_batch: np.ndarray, deterministic: bool = False) -> np.ndarray:
-        return self.rng.integers(self.n_actions, size=len(obs_batch))
+    def act(self, obs_batch: np.ndarray, deterministic: bool = False,
+            rngs: list[np.random.Generator] | None = None) -> np.ndarray:
+        if rngs is None:
+            return self.rng.integers(self.n_actions, size=len(obs_batch))
+        return np.array([rng.integers(self.n_actions) for rng in rngs])
 
 
 def make_recording_env(spec: EnvSpec):
@@ -241,7 +244,9 @@ def make_recording_env(spec: EnvSpec):
         env = make_env(spec.name, **dict(spec.kwargs))
         return FrameStackObservation(env, spec.frame_stack, padding_type="reset")
     if spec.kind == "atari":
-        env = make_atari_recording_env(spec.name)
+        from sipp_pomdp.atari import make_atari_env  # the training protocol, frame for frame
+
+        env = make_atari_env(spec.name)
         max_steps = dict(spec.kwargs).get("max_steps")
         if max_steps is not None:
             from gymnasium.wrappers import TimeLimit
@@ -249,14 +254,6 @@ def make_recording_env(spec: EnvSpec):
             env = TimeLimit(env, max_episode_steps=int(max_steps))
         return env
     raise ValueError(f"unknown env kind {spec.kind!r} (expected 'arena' or 'atari')")
-
-
-def make_atari_recording_env(game: str):
-    """One Atari env under the training protocol (sticky actions, frame-skip 4,
-    84x84 gray stack of 4), frame for frame one env of the training vector env."""
-    from sipp_pomdp.atari import make_atari_env
-
-    return make_atari_env(game)
 
 
 def atari_screen(env) -> np.ndarray:

@@ -16,6 +16,17 @@ def decode(path):
     return frames, meta["fps"], meta["codec"], meta["pix_fmt"]
 
 
+class FrameList:
+    """A writer that keeps frames instead of encoding them."""
+
+    def __init__(self):
+        self.frames, self.kept = 0, []
+
+    def append(self, frame):
+        self.kept.append(frame)
+        self.frames += 1
+
+
 def test_first_person_frame_is_upscaled_nearest_neighbour_beside_the_overhead():
     rng = np.random.default_rng(0)
     first_person = rng.integers(0, 256, (84, 84, 3), dtype=np.uint8)
@@ -136,15 +147,7 @@ def test_episode_frames_show_what_the_agent_saw(tmp_path):
     env = video.make_recording_env(spec)
     policy = video.RandomPolicy(9, seed=0)
 
-    class Frames:  # a writer that keeps frames instead of encoding them
-        def __init__(self):
-            self.frames, self.kept = 0, []
-
-        def append(self, frame):
-            self.kept.append(frame)
-            self.frames += 1
-
-    writer = Frames()
+    writer = FrameList()
     result = video.record_episode(env, policy, seed=5, writer=writer, kind="arena", scale=3)
     env.close()
     assert result.steps == 3 and result.frames == 4 and result.success is False
@@ -182,3 +185,17 @@ def test_record_a_trained_policy_from_its_run_directory(tmp_path, capsys):
 
     assert record_cli([str(run), "--atari", "Gravitar"]) == 2  # an arena policy cannot play Atari
     assert "cannot play" in capsys.readouterr().err
+
+
+def test_an_episode_depends_only_on_its_seed():
+    """Seed 3 recorded alone or after seed 1 is the same episode (random actions are drawn per episode)."""
+    spec = video.EnvSpec("atari", "Gravitar", (("max_steps", 12),))
+    env = video.make_recording_env(spec)
+    alone, pair = FrameList(), FrameList()
+    video.record_episode(env, video.RandomPolicy(env.action_space.n), 3, alone, "atari", scale=1)
+    policy = video.RandomPolicy(env.action_space.n)
+    video.record_episode(env, policy, 1, pair, "atari", scale=1)
+    video.record_episode(env, policy, 3, pair, "atari", scale=1)
+    env.close()
+    assert len(alone.kept) == 13 and len(pair.kept) == 26
+    np.testing.assert_array_equal(np.stack(alone.kept), np.stack(pair.kept[13:]))
