@@ -20,4 +20,4 @@ else
   .venv/bin/sipp-pomdp train --task goal --agent sipp_replay --seed 0 --steps "${STEPS:-20000}" \
     --num-envs 8 --run-dir "$RUN"
 fi
-.venv/bin/sipp-pomdp evaluate "$RUN" --episodes 50
+.venv/bin/sipp-pomdp evaluate "$RUN" --episodes 16
