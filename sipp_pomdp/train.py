@@ -56,7 +56,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import signal
+
     from sipp_pomdp.agent.config import ConfigError
+
+    # SIGTERM (a scheduler's stop) unwinds like Ctrl-C: env workers and logs are closed;
+    # the run resumes from its last checkpoint, as after any kill
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
 
     try:
         config, run_dir, resume = _config_from_args(args)

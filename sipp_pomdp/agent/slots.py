@@ -94,10 +94,13 @@ def _worker(conn, env_fns) -> None:
                 slots.close()
                 conn.send(("ok", None))
                 return
-    except (KeyboardInterrupt, EOFError):
-        return
+    except (KeyboardInterrupt, EOFError, BrokenPipeError, ConnectionResetError):
+        return  # the training process went away (stopped or killed): nothing to report to
     except Exception:  # noqa: BLE001 - the main process re-raises it with the worker's traceback
-        conn.send(("error", traceback.format_exc()))
+        try:
+            conn.send(("error", traceback.format_exc()))
+        except OSError:
+            pass
 
 
 class ProcessEnvSlots:

@@ -1,9 +1,9 @@
 """`sipp-pomdp bench train`: PPO training steps/s beside Stable-Baselines3, and REPLAY's cost.
 
 All on the same registered arena env, the same number of envs, n_steps,
-epochs and minibatch size, in the same run (the machines are shared and
-noisy: read the ratios). Variants, each timed over whole iterations
-(rollout + update) after one warm-up iteration:
+epochs and minibatch size, in the same run. The machines are shared and noisy, so the variants run
+round-robin, one whole iteration (rollout + update) each per round, after
+one warm-up round: drift hits them alike; read the ratios.
 
 - ``ours``: this package's PPO (the ``ppo`` preset's loop: collect, GAE, update).
 - ``ours+buffer``: REPLAY recording every live episode into a full buffer
@@ -44,91 +44,87 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
 
-def _ours(task: str, num_envs: int, n_steps: int, iterations: int, max_steps: int, threads: int,
-          replay_prob: float | None, env_workers: int) -> dict:
-    import torch
+class Ours:
+    """This package's PPO, one iteration at a time."""
 
-    from sipp_pomdp.agent.config import resolve_config
-    from sipp_pomdp.agent.environments import make_env_fns, training_seeds
-    from sipp_pomdp.agent.ppo import PPO
+    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
+                 replay_prob: float | None, env_workers: int):
+        import torch
 
-    sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
-    preset = "ppo"
-    if replay_prob is not None:
-        preset = "sipp_replay"
-        sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
-    config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets)
-    torch.manual_seed(0)
-    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, update_threads=threads,
-              env_workers=env_workers)
-    ppo.start(training_seeds(0, num_envs))
-    times, collect_times, replay_fractions = [], [], []
-    try:
-        for it in range(iterations + 1):
-            start = time.perf_counter()
-            stats = ppo.collect()
-            collected = time.perf_counter()
-            ppo.compute_advantages()
-            ppo.update()
-            if it > 0:  # the first iteration warms up (and fills the buffer)
-                times.append(time.perf_counter() - start)
-                collect_times.append(collected - start)
-                replay_fractions.append(stats["replay_fraction"])
-    finally:
-        ppo.close()
-    return {"seconds_per_iteration": sum(times) / len(times),
-            "collect_seconds": sum(collect_times) / len(collect_times),
-            "replay_fraction": sum(replay_fractions) / len(replay_fractions),
-            "buffer_size": len(ppo.buffer) if ppo.buffer is not None else None}
+        from sipp_pomdp.agent.config import resolve_config
+        from sipp_pomdp.agent.environments import make_env_fns, training_seeds
+        from sipp_pomdp.agent.ppo import PPO
+
+        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
+        preset = "ppo"
+        if replay_prob is not None:
+            preset = "sipp_replay"
+            sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
+        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets)
+        torch.manual_seed(0)
+        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, update_threads=threads,
+                       env_workers=env_workers)
+        self.ppo.start(training_seeds(0, num_envs))
+
+    def iteration(self) -> tuple[float, float, float]:
+        """-> (seconds, of which collecting, replay fraction)."""
+        start = time.perf_counter()
+        stats = self.ppo.collect()
+        collected = time.perf_counter()
+        self.ppo.compute_advantages()
+        self.ppo.update()
+        return time.perf_counter() - start, collected - start, stats["replay_fraction"]
+
+    def close(self) -> None:
+        self.ppo.close()
 
 
-def _sb3(task: str, num_envs: int, n_steps: int, iterations: int, max_steps: int, subproc: bool) -> dict:
-    import torch
-    from stable_baselines3 import PPO as SB3PPO
-    from stable_baselines3.common.callbacks import BaseCallback
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
+class SB3:
+    """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
 
-    from sipp_pomdp.agent.config import resolve_config
-    from sipp_pomdp.envs import make_env
+    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool):
+        import torch
+        from stable_baselines3 import PPO as SB3PPO
+        from stable_baselines3.common.callbacks import BaseCallback
+        from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
 
-    cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
-    env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "max_steps", "reward", "quality")}
-    ppo_cfg = cfg["agent"]["ppo"]
-    fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
-    venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns), n_stack=4)
-    batch = n_steps * num_envs
-    minibatch = -(-batch // ppo_cfg["minibatches"])  # same 7 minibatches per epoch
+        from sipp_pomdp.agent.config import resolve_config
+        from sipp_pomdp.envs import make_env
 
-    class Clock(BaseCallback):
-        def __init__(self):
-            super().__init__()
-            self.rollout_starts: list[float] = []
-            self.rollout_ends: list[float] = []
+        cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
+        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "max_steps", "reward", "quality")}
+        ppo_cfg = cfg["agent"]["ppo"]
+        fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
+        self.venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns),
+                                  n_stack=4)
+        self.batch = n_steps * num_envs
+        minibatch = -(-self.batch // ppo_cfg["minibatches"])  # the same 7 minibatches per epoch
 
-        def _on_rollout_start(self) -> None:
-            self.rollout_starts.append(time.perf_counter())
+        class Clock(BaseCallback):
+            def _on_rollout_end(self) -> None:
+                self.collected = time.perf_counter()
 
-        def _on_rollout_end(self) -> None:
-            self.rollout_ends.append(time.perf_counter())
+            def _on_step(self) -> bool:
+                return True
 
-        def _on_step(self) -> bool:
-            return True
+        self.clock = Clock()
+        torch.manual_seed(0)
+        self.model = SB3PPO("CnnPolicy", self.venv, n_steps=n_steps, batch_size=minibatch,
+                            n_epochs=ppo_cfg["epochs"], learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"],
+                            gae_lambda=ppo_cfg["gae_lambda"], clip_range=ppo_cfg["clip"],
+                            clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
+                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device="cpu",
+                            seed=0, verbose=0)
+        self.first = True
 
-    torch.manual_seed(0)
-    model = SB3PPO("CnnPolicy", venv, n_steps=n_steps, batch_size=minibatch, n_epochs=ppo_cfg["epochs"],
-                   learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"], gae_lambda=ppo_cfg["gae_lambda"],
-                   clip_range=ppo_cfg["clip"], clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
-                   vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device="cpu", seed=0,
-                   verbose=0)
-    clock = Clock()
-    model.learn(total_timesteps=batch * (iterations + 2), callback=clock)
-    venv.close()
-    starts = clock.rollout_starts
-    # iteration k = rollout k start -> rollout k+1 start; skip the first (warm-up)
-    spans = [b - a for a, b in zip(starts[1:], starts[2:])][:iterations]
-    collect = [e - s for s, e in zip(starts[1:], clock.rollout_ends[1:])][:iterations]
-    return {"seconds_per_iteration": sum(spans) / len(spans), "collect_seconds": sum(collect) / len(collect),
-            "replay_fraction": 0.0, "buffer_size": None}
+    def iteration(self) -> tuple[float, float, float]:
+        start = time.perf_counter()
+        self.model.learn(total_timesteps=self.batch, callback=self.clock, reset_num_timesteps=self.first)
+        self.first = False
+        return time.perf_counter() - start, self.clock.collected - start, 0.0
+
+    def close(self) -> None:
+        self.venv.close()
 
 
 def run(args: argparse.Namespace) -> int:
@@ -144,20 +140,41 @@ def run(args: argparse.Namespace) -> int:
     print(f"bench train: {args.task}, {args.num_envs} envs x {args.n_steps} steps = {batch} agent steps per "
           f"iteration, 4 epochs x 7 minibatches, {args.iterations} timed iterations each; torch {torch.__version__}, "
           f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)", flush=True)
-    results = {}
+    import warnings
+
+    warnings.filterwarnings("ignore", message=".*mini-batch size.*")  # SB3: 1024 = 6 x 147 + 142, as ours
+    runners = {}
     for variant in args.variants:
         if variant.startswith("sb3"):
-            r = _sb3(args.task, args.num_envs, args.n_steps, args.iterations, args.max_steps,
-                     subproc=variant == "sb3-subproc")
+            runners[variant] = SB3(args.task, args.num_envs, args.n_steps, args.max_steps,
+                                   subproc=variant == "sb3-subproc")
         else:
             prob = {"ours": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
-            r = _ours(args.task, args.num_envs, args.n_steps, args.iterations, args.max_steps, threads, prob,
-                      workers)
-        r["agent_steps_per_s"] = batch / r["seconds_per_iteration"]
-        results[variant] = r
-        print(f"  {variant:12s} {r['agent_steps_per_s']:7.1f} agent steps/s  ({r['seconds_per_iteration']:.2f} s "
-              f"per iteration, {r['collect_seconds']:.2f} s collecting; replay fraction {r['replay_fraction']:.2f})",
-              flush=True)
+            runners[variant] = Ours(args.task, args.num_envs, args.n_steps, args.max_steps, threads, prob, workers)
+    # round-robin, one iteration each, so that the machine's drift hits every variant alike;
+    # round 0 warms up (and fills the REPLAY buffer) and is not counted
+    timings = {v: [] for v in runners}
+    try:
+        for round_ in range(args.iterations + 1):
+            for variant, runner in runners.items():
+                seconds, collecting, fraction = runner.iteration()
+                if round_ > 0:
+                    timings[variant].append((seconds, collecting, fraction))
+            if round_ > 0:
+                print(f"  round {round_}: " + ", ".join(f"{v} {batch / t[-1][0]:.0f}" for v, t in timings.items())
+                      + " agent steps/s", flush=True)
+    finally:
+        for runner in runners.values():
+            runner.close()
+    results = {}
+    for variant, rows in timings.items():
+        seconds = sum(r[0] for r in rows) / len(rows)
+        results[variant] = {"seconds_per_iteration": seconds, "collect_seconds": sum(r[1] for r in rows) / len(rows),
+                            "replay_fraction": sum(r[2] for r in rows) / len(rows),
+                            "agent_steps_per_s": batch / seconds}
+        r = results[variant]
+        print(f"  {variant:12s} {r['agent_steps_per_s']:7.1f} agent steps/s  ({seconds:.2f} s per iteration, "
+              f"{r['collect_seconds']:.2f} s collecting; replay fraction {r['replay_fraction']:.2f})", flush=True)
     for base in ("sb3", "sb3-subproc"):
         if "ours" in results and base in results:
             print(f"ours / {base}: {results['ours']['agent_steps_per_s'] / results[base]['agent_steps_per_s']:.2f}x")
