@@ -402,8 +402,12 @@ def run(args) -> int:
     sizes = list(dict.fromkeys(args.sizes))
     env_counts = [1] + [n for n in dict.fromkeys(args.vector) if n != 1]
     cells = schedule(available, sizes, env_counts, args.rounds)
-    lp = args.lp_num_threads if args.lp_num_threads is not None else "ours 0, peers " + os.environ.get(
-        "LP_NUM_THREADS", "unset")
+    if args.lp_num_threads is not None:
+        lp = f"{args.lp_num_threads} (--lp-num-threads, every system)"
+    elif "LP_NUM_THREADS" in os.environ:
+        lp = f"{os.environ['LP_NUM_THREADS']} (from the environment, every system)"
+    else:
+        lp = "ours 0 (its default), peers unset (llvmpipe's default)"
     print(f"peers benchmark: {len(available)} systems, sizes {sizes}, processes {env_counts}, "
           f"{args.steps} random-action steps x {args.rounds} rounds = {len(cells)} measurements; "
           f"LP_NUM_THREADS: {lp}; {os.cpu_count()} CPUs", flush=True)
