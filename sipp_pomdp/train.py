@@ -115,6 +115,7 @@ def _config_from_args(args) -> tuple[dict, Path, bool]:
         return stored, run_dir, True
     if env is None:
         raise RunDirError("say what to train on: --task NAME, --arena FILE or --atari GAME (or --resume RUN_DIR)")
+    _check_env_name(*env)
     agent = args.agent or DEFAULT_AGENT
     seed = 0 if args.seed is None else args.seed
     config = resolve_config(agent, env[0], env[1], seed, args.steps, args.num_envs, args.set)
@@ -123,6 +124,21 @@ def _config_from_args(args) -> tuple[dict, Path, bool]:
     else:
         run_dir = Path("runs") / f"{override_key(*env)}-{config['agent']['name']}-seed{seed}"
     return config, run_dir, False
+
+
+def _check_env_name(kind: str, name: str) -> None:
+    """Fail on a misspelt task or game before anything is written."""
+    try:
+        if kind == "arena":
+            from sipp_pomdp.envs import resolve_arena
+
+            resolve_arena(name)
+        else:
+            from sipp_pomdp.atari import rom_id
+
+            rom_id(name)
+    except (FileNotFoundError, ValueError) as exc:
+        raise RunDirError(str(exc).strip("'\"")) from None
 
 
 def read_run_config(run_dir: Path) -> dict:
@@ -138,13 +154,17 @@ def read_run_config(run_dir: Path) -> dict:
 # --------------------------------------------------------------------------- run directory
 
 
+def _refuse_existing_run_dir(run_dir: Path) -> None:
+    if run_dir.exists() and any(run_dir.iterdir()):
+        hint = " (continue it with --resume)" if (run_dir / "config.yaml").exists() else ""
+        raise RunDirError(f"run directory {run_dir} already exists and is not empty{hint}")
+
+
 def _prepare_new_run_dir(run_dir: Path, config: dict) -> None:
     from sipp_pomdp.agent.checkpoint import atomic_write_text
     from sipp_pomdp.agent.config import dump
 
-    if run_dir.exists() and any(run_dir.iterdir()):
-        hint = " (continue it with --resume)" if (run_dir / "config.yaml").exists() else ""
-        raise RunDirError(f"run directory {run_dir} already exists and is not empty{hint}")
+    _refuse_existing_run_dir(run_dir)
     (run_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
     (run_dir / "videos").mkdir(exist_ok=True)
     atomic_write_text(run_dir / "config.yaml", dump(config))
@@ -277,13 +297,15 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         for stray in (run_dir / "checkpoints").glob(".*.tmp*"):  # a checkpoint cut short by a kill
             stray.unlink()
     else:
-        _prepare_new_run_dir(run_dir, config)
+        _refuse_existing_run_dir(run_dir)  # before building anything
         torch.manual_seed(config["seed"])
 
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
     ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
               update_threads=tcfg["torch_threads"] or None, env_workers=env_workers)
+    if not resume:  # the envs and network built: only now write the new run directory
+        _prepare_new_run_dir(run_dir, config)
     restarts, wall_time = 0, 0.0
     if state is not None:
         ppo.load_state_dict(state["ppo"])

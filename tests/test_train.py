@@ -178,3 +178,9 @@ def test_set_overrides_and_errors():
         resolve_config("ppo", "arena", "goal", 0, sets=["replay.logp=one"])
     with pytest.raises(ConfigError, match="no agent preset named"):
         resolve_config("nonesuch", "arena", "goal", 0)
+
+
+def test_a_misspelt_task_fails_before_writing_anything(tmp_path):
+    result = _train("--task", "goall", "--run-dir", str(tmp_path / "bad"), "--no-progress")
+    assert result.returncode == 2 and "no arena file or task named 'goall'" in result.stderr
+    assert not (tmp_path / "bad").exists()
