@@ -1,6 +1,7 @@
 """`sipp-pomdp bench env`: arena env steps/s beside the raw MuJoCo limit, in the same run.
 
-The raw limit for a task is the same model doing only what an agent step must:
+The raw limit for a task is the same model, from the same start state with
+the same actions, doing only what an agent step must: set the servo targets,
 ``frame_skip`` frames of ``mj_step`` and one render (update scene, render,
 read pixels) with the same GL context, no Python beyond the loop. The env and
 the raw loop are measured in alternating rounds so machine drift hits both
@@ -27,28 +28,39 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--csv", default=None, help="write the results here as CSV")
 
 
-def _env_rate(env, steps: int, rng) -> float:
-    actions = rng.integers(0, 9, size=steps)
+def _env_rate(env, actions) -> float:
+    """Agent steps/s of the env playing ``actions`` from its current state."""
     start = time.perf_counter()
     for a in actions:
         _, _, terminated, truncated, _ = env.step(int(a))
         if terminated or truncated:
             env.reset()
-    return steps / (time.perf_counter() - start)
+    return len(actions) / (time.perf_counter() - start)
 
 
-def _raw_rate(env, steps: int) -> float:
-    """The same model: frame_skip x FRAME_SUBSTEPS mj_step calls and one render per agent step."""
+def _raw_rate(env, actions, start_state) -> float:
+    """The raw MuJoCo limit: the same model, start state and actions, nothing but what a step must do.
+
+    Per agent step: the servo targets of the action (three numbers, set once per
+    frame as the env does), ``frame_skip`` frames of ``mj_step`` and one render
+    (update scene, render, read pixels) with the env's own GL context. The same
+    states give the same views, so both loops draw the same pixels: what a frame
+    costs depends on what is in view (a transparent tunnel filling it costs more).
+    """
+    import math
+
     import mujoco
     import numpy as np
 
-    from sipp_pomdp.arena.world import FRAME_SUBSTEPS
+    from sipp_pomdp.arena.env import MOVES, TURNS
+    from sipp_pomdp.arena.world import AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS
 
     model = env.world.model
     data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:] = start_state
     mujoco.mj_forward(model, data)
     r = env._renderer  # noqa: SLF001 - the same GL and MjrContext the env uses
-    r.gl_context.make_current()
+    r._make_current()  # noqa: SLF001
     scene, ctx = r._scene, r._mjr  # noqa: SLF001
     option, perturb = r._option_eye, mujoco.MjvPerturb()  # noqa: SLF001 - the env's eye settings
     cam = mujoco.MjvCamera()
@@ -56,14 +68,19 @@ def _raw_rate(env, steps: int) -> float:
     cam.fixedcamid = env.world.eye_camera
     viewport = mujoco.MjrRect(0, 0, env.size, env.size)
     buf = np.empty((env.size, env.size, 3), dtype=np.uint8)
-    nstep = env.frame_skip * FRAME_SUBSTEPS
+    yaw_adr = int(env.world.agent_qpos[3])
+    ctrl, qpos = data.ctrl, data.qpos
     start = time.perf_counter()
-    for _ in range(steps):
-        mujoco.mj_step(model, data, nstep=nstep)
+    for a in actions:
+        move, turn = MOVES[a // 3] * AGENT_SPEED, TURNS[a % 3] * AGENT_TURN_RATE
+        for _ in range(env.frame_skip):
+            yaw = qpos[yaw_adr]
+            ctrl[0], ctrl[1], ctrl[2] = move * math.cos(yaw), move * math.sin(yaw), turn
+            mujoco.mj_step(model, data, nstep=FRAME_SUBSTEPS)
         mujoco.mjv_updateScene(model, data, option, perturb, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
         mujoco.mjr_render(viewport, scene, ctx)
         mujoco.mjr_readPixels(buf, None, viewport, ctx)
-    return steps / (time.perf_counter() - start)
+    return len(actions) / (time.perf_counter() - start)
 
 
 def _vector_rate(task: str, n: int, steps: int) -> float:
@@ -106,13 +123,18 @@ def run(args) -> int:
     print(f"{'task':<22} {'env steps/s':>12} {'raw MuJoCo':>11} {'ratio':>6}")
     for task in tasks:
         env = ArenaEnv(resolve_arena(task))
-        env.reset(seed=0)
         rng = np.random.default_rng(0)
-        _env_rate(env, 100, rng)  # warm up
+        env.reset(seed=0)
+        _env_rate(env, rng.integers(0, 9, size=100))  # warm up
         env_best, raw_best = 0.0, 0.0
-        for _ in range(args.rounds):
-            env_best = max(env_best, _env_rate(env, args.steps, rng))
-            raw_best = max(raw_best, _raw_rate(env, args.steps))
+        for k in range(args.rounds):
+            # Both loops play the same actions from the same start; the episode is long
+            # enough (1000 steps) that the env does not reset within a round.
+            actions = rng.integers(0, 9, size=args.steps)
+            env.reset(seed=k)
+            start_state = (env.data.qpos.copy(), env.data.qvel.copy())
+            env_best = max(env_best, _env_rate(env, actions))
+            raw_best = max(raw_best, _raw_rate(env, actions, start_state))
         ratio = env_best / raw_best
         rows.append({"measure": "single", "task": task, "envs": 1, "steps_per_s": round(env_best, 1),
                      "raw_mujoco_per_s": round(raw_best, 1), "ratio": round(ratio, 3)})
@@ -137,7 +159,7 @@ def run(args) -> int:
         samples = []
         chunk = max(args.memory_steps // 10, 1)
         for i in range(10):
-            _env_rate(env, chunk, rng)
+            _env_rate(env, rng.integers(0, 9, size=chunk))
             samples.append(_rss_mb())
         print(f"\nresident memory over {args.memory_steps} steps (MB, every {chunk}): "
               + " ".join(f"{s:.0f}" for s in samples))

@@ -222,11 +222,17 @@ def measure(system: str, size: int, envs: int, steps: int, frame_stack: int = 1)
         env = make_system_env(system, size)
         env.reset(seed=0)
         _single_rate(env, min(50, steps), rng)  # warm up: first frames, JIT'd shaders, caches
-        result = {"rate": _single_rate(env, steps, rng)}
         if system in OURS:
-            from sipp_pomdp.bench.env import _raw_rate
+            from sipp_pomdp.bench.env import _env_rate, _raw_rate
 
-            result["raw"] = _raw_rate(env.unwrapped, steps)
+            # ours: the env and the raw MuJoCo loop play the same actions from the same start
+            actions = rng.integers(0, 9, size=steps)
+            env.reset(seed=1)
+            start_state = (env.unwrapped.data.qpos.copy(), env.unwrapped.data.qvel.copy())
+            result = {"rate": _env_rate(env, actions),
+                      "raw": _raw_rate(env.unwrapped, actions, start_state)}
+        else:
+            result = {"rate": _single_rate(env, steps, rng)}
         env.close()
         return result
     venv = make_system_vector_env(system, size, envs, frame_stack)
