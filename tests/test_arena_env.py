@@ -249,3 +249,25 @@ def test_fast_and_high_quality_both_show_the_goal(task):
     for quality, frame in frames.items():
         assert goal_mask(frame).sum() >= 2, f"goal not visible with quality={quality}"
     assert not np.array_equal(frames["fast"], frames["high"])  # the settings do differ
+
+
+@pytest.mark.parametrize("how", ["close", "garbage-collect"])
+def test_closing_one_env_does_not_blank_another(how):
+    """GL names are per context: freeing one env's renderer must not touch another's."""
+    a = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal"))
+    b = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal"))
+    a.reset(seed=0)
+    first, _ = b.reset(seed=0)
+    if how == "close":
+        a.close()
+    del a
+    import gc
+
+    gc.collect()
+    frames = [b.step(2)[0] for _ in range(5)]  # turning left: every frame differs
+    assert all(not np.array_equal(f, g) for f, g in zip([first] + frames, frames))
+    fresh = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal"))
+    fresh.reset(seed=0)
+    for _ in range(5):
+        expected = fresh.step(2)[0]
+    np.testing.assert_array_equal(frames[-1], expected)

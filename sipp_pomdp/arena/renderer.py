@@ -17,7 +17,6 @@ import numpy as np
 from sipp_pomdp.arena import gl
 from sipp_pomdp.arena.world import AGENT_GEOM_GROUP
 
-_current: "ArenaRenderer | None" = None  # the renderer whose GL context is current in this process
 
 
 def _render_assets_key(model: mujoco.MjModel) -> str:
@@ -31,9 +30,7 @@ def _render_assets_key(model: mujoco.MjModel) -> str:
 
 class ArenaRenderer:
     def __init__(self, max_width: int, max_height: int):
-        global _current
         self.gl_context, self.backend = gl.create_context(max_width, max_height)
-        _current = self  # create_context leaves the new context current
         self._mjr: mujoco.MjrContext | None = None
         self._assets_key: str | None = None
         self._scene: mujoco.MjvScene | None = None
@@ -63,11 +60,14 @@ class ArenaRenderer:
         self._model = model
 
     def _make_current(self) -> None:
-        """Switch GL contexts only when another renderer in this process used its own."""
-        global _current
-        if _current is not self:
-            self.gl_context.make_current()
-            _current = self
+        """Make this renderer's GL context current, every time.
+
+        Caching "already current" is unsafe: freeing another context (another
+        env closed or garbage-collected, or any other GL user in the process)
+        can unbind ours, and GL calls without a current context draw nothing
+        and raise nothing. The call costs about 1% of a frame.
+        """
+        self.gl_context.make_current()
 
     def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int,
                eye: bool = False) -> np.ndarray:
@@ -86,14 +86,21 @@ class ArenaRenderer:
         mujoco.mjr_readPixels(buf, None, viewport, self._mjr)
         return buf[::-1].copy()
 
+    def __del__(self):
+        # An env dropped without close(): free GL state with our own context current.
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown can take GL away first
+            pass
+
     def close(self) -> None:
-        global _current
-        if _current is self:
-            _current = None
-        if self._mjr is not None:
+        if getattr(self, "_mjr", None) is not None:
+            # GL object names are per context: freeing with another env's context
+            # current would delete that env's framebuffer and textures instead.
+            self._make_current()
             self._mjr.free()
             self._mjr = None
-        if self.gl_context is not None:
+        if getattr(self, "gl_context", None) is not None:
             try:
                 self.gl_context.free()
             except Exception:  # noqa: BLE001 - freeing at interpreter exit can fail harmlessly
