@@ -21,41 +21,117 @@ Z95 = 1.959963984540054
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("source", metavar="RUN_DIR|CHECKPOINT", help="a run directory or a checkpoint (.pt)")
-    parser.add_argument("--episodes", type=int, default=100, help="episodes to play (default 100)")
+    parser.add_argument("source", metavar="RUN_DIR|CHECKPOINT|random",
+                        help="a run directory, a checkpoint (.pt), or 'random' (uniform actions; needs --task/--arena)")
+    parser.add_argument("--episodes", type=int, default=None,
+                        help="episodes to play (default 100; with several arena files: per arena, default 1)")
     parser.add_argument("--num-envs", type=int, default=8, help="envs played side by side (default 8)")
     env = parser.add_mutually_exclusive_group()
     env.add_argument("--task", help="evaluate on this task instead of the one trained on")
-    env.add_argument("--arena", metavar="FILE", help="evaluate on this arena file instead")
+    env.add_argument("--arena", metavar="FILE", nargs="+",
+                     help="evaluate on these arena files or folders instead; with several files, every arena "
+                          "of every file is played and scored against its pass mark, as in the competition")
+    parser.add_argument("--lenient", action="store_true", help="skip unknown object types in arena files")
     parser.add_argument("--deterministic", action="store_true", help="take the most probable action")
     parser.add_argument("--device", default="cpu", help="torch device (default cpu)")
     parser.add_argument("--output", metavar="FILE.json", help="also write the results as JSON here")
 
 
+class RandomPolicy:
+    """Uniform random actions over Discrete(9), reproducible per episode through ``rngs``."""
+
+    def act(self, obs, deterministic: bool = False, rngs=None):
+        import numpy as np
+
+        rngs = rngs or [np.random.default_rng() for _ in range(len(obs))]
+        return np.array([int(r.integers(9)) for r in rngs])
+
+
 def run(args: argparse.Namespace) -> int:
     from sipp_pomdp.agent import load_policy
 
-    if args.episodes < 1 or args.num_envs < 1:
+    if (args.episodes is not None and args.episodes < 1) or args.num_envs < 1:
         print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
         return 2
-    try:
-        policy, config = load_policy(args.source, device=args.device)
-    except (FileNotFoundError, ValueError) as exc:
-        print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
-        return 2
+    if args.source == "random":
+        if not (args.task or args.arena):
+            print("sipp-pomdp evaluate: error: 'random' needs --task or --arena", file=sys.stderr)
+            return 2
+        policy, config = RandomPolicy(), {"env": {"kind": "arena", "name": args.task or ""}}
+    else:
+        try:
+            policy, config = load_policy(args.source, device=args.device)
+        except (FileNotFoundError, ValueError) as exc:
+            print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
+            return 2
     env_config = dict(config["env"])
     if args.task or args.arena:
         if env_config["kind"] != "arena":
             print("sipp-pomdp evaluate: error: --task/--arena only for agents trained on arenas", file=sys.stderr)
             return 2
-        env_config["name"] = args.task or str(Path(args.arena).resolve())
-    result = evaluate(policy, env_config, args.episodes, args.num_envs, args.deterministic)
+    if args.arena:
+        from sipp_pomdp.arena.cli import arena_files
+
+        files = arena_files(args.arena)
+        if not files:
+            print(f"sipp-pomdp evaluate: error: no arena files in {' '.join(args.arena)}", file=sys.stderr)
+            return 2
+        if len(files) > 1 or Path(args.arena[0]).is_dir():
+            return _run_competition(policy, env_config, files, args)
+        env_config["name"] = str(files[0].resolve())
+    elif args.task:
+        env_config["name"] = args.task
+    result = evaluate(policy, env_config, args.episodes or 100, args.num_envs, args.deterministic)
     print(format_result(result, args.source))
     if args.output:
         from sipp_pomdp.agent.checkpoint import atomic_write_text
 
         atomic_write_text(Path(args.output), json.dumps(result, indent=2) + "\n")
     return 0
+
+
+def _run_competition(policy, env_config: dict, files, args) -> int:
+    """Every arena of every file, scored against its pass mark: the competition's pass rate."""
+    import warnings
+
+    from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
+
+    per_arena = args.episodes or 1
+    # Animal-AI scoring and each arena's own time limit, whatever the agent trained with.
+    env_config = {**env_config, "reward": "animalai", "max_steps": None}
+    rows, failures = [], []
+    for n, path in enumerate(files, 1):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore" if args.lenient else "error")
+                arenas = load_arena_config(path, lenient=args.lenient).arenas
+        except (ArenaFileError, UserWarning) as exc:
+            failures.append((path, str(exc)))
+            print(f"[{n}/{len(files)}] {path}: FAIL {exc}")
+            continue
+        for arena in arenas:
+            config = {**env_config, "name": str(Path(path).resolve()), "arena_index": arena.index,
+                      "lenient": args.lenient}
+            with warnings.catch_warnings():  # the skipped types were reported above, or refused
+                warnings.simplefilter("ignore")
+                result = evaluate(policy, config, per_arena, min(args.num_envs, per_arena),
+                                  args.deterministic)["summary"]
+            passed = result.get("pass_by_arena", {}).get(str(arena.index), {"passed": 0, "episodes": per_arena})
+            rows.append({"file": str(path), "arena": arena.index, "pass_mark": arena.pass_mark,
+                         "mean_score": result["mean_return"], "passed": passed["passed"], "episodes": per_arena})
+            print(f"[{n}/{len(files)}] {path} arena {arena.index}: score {result['mean_return']:.3f} "
+                  f"(pass mark {arena.pass_mark}), passed {passed['passed']}/{per_arena}")
+    played = sum(r["episodes"] for r in rows)
+    passed_total = sum(r["passed"] for r in rows)
+    print(f"\npass rate: {passed_total}/{played} = {passed_total / max(played, 1):.3f} over {len(rows)} arenas in "
+          f"{len(files) - len(failures)} files; {len(failures)} files failed to load")
+    if args.output:
+        from sipp_pomdp.agent.checkpoint import atomic_write_text
+
+        atomic_write_text(Path(args.output), json.dumps({"arenas": rows, "failures": [
+            {"file": str(f), "error": e} for f, e in failures], "pass_rate": passed_total / max(played, 1)},
+            indent=2) + "\n")
+    return 1 if failures else 0
 
 
 def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
