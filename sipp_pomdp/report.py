@@ -150,6 +150,25 @@ def _number(text: str | None) -> float:
         return math.nan
 
 
+class RunNotReady(ReportError):
+    """A run that has logged nothing to plot yet (no row, or no finished episode)."""
+
+
+def load_runs(run_dirs) -> list:
+    """Every run under ``run_dirs``; runs with nothing to plot yet are skipped with a note."""
+    import sys
+
+    runs = []
+    for path in find_run_dirs(run_dirs):
+        try:
+            runs.append(load_run(path))
+        except RunNotReady as exc:
+            print(f"report: skipping {path}: {exc}", file=sys.stderr)
+    if not runs:
+        raise ReportError("no run has anything to report yet (no finished episode in any metrics.csv)")
+    return runs
+
+
 def load_run(path: str | Path) -> Run:
     """Read one run directory's config.yaml and metrics.csv."""
     import yaml
@@ -178,13 +197,13 @@ def load_run(path: str | Path) -> Run:
                 raise ReportError(f"{metrics_path}: no column {needed!r} (columns: {', '.join(columns)})")
         rows = list(reader)
     if not rows:
-        raise ReportError(f"{metrics_path}: no rows yet")
+        raise RunNotReady(f"{metrics_path}: no rows yet")
     all_steps = np.array([_number(r["live_steps"]) for r in rows])
     values = np.array([_number(r[metric]) for r in rows])
     weights = _episode_weights(rows, columns)
     keep = np.isfinite(values) & np.isfinite(all_steps)
     if not keep.any():
-        raise ReportError(f"{metrics_path}: column {metric!r} has no numbers yet (no episode finished)")
+        raise RunNotReady(f"{metrics_path}: column {metric!r} has no numbers yet (no episode finished)")
     steps = all_steps[keep]
     order = np.argsort(steps, kind="stable")
     return Run(
@@ -549,7 +568,7 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
                 grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
     """Curves (curves.png/.svg) and tables (final.md, final.csv, runs.csv) in `out`."""
     out = Path(out)
-    runs = [load_run(p) for p in find_run_dirs(run_dirs)]
+    runs = load_runs(run_dirs)
     groups = group_runs(runs)
     summaries = [summarize(task, agent, members, final_fraction) for (task, agent), members in groups.items()]
     written = plot_curves(groups, out / "curves", smooth_window, grid_points)
@@ -614,7 +633,7 @@ def make_atari_report(run_dirs: list[str | Path], out: str | Path, smooth_window
                       grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
     """atari.md / atari.csv beside the paper's figures, and atari_<Game>.png/.svg per game."""
     out = Path(out)
-    runs = [load_run(p) for p in find_run_dirs(run_dirs)]
+    runs = load_runs(run_dirs)
     not_atari = [r.path for r in runs if r.env_kind != "atari"]
     if not_atari:
         raise ReportError(f"--atari takes Atari runs only; these are arena runs: {', '.join(map(str, not_atari))}")

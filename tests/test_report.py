@@ -172,3 +172,15 @@ def test_bad_run_directories_get_clear_errors(tmp_path, capsys):
     arena = make_run(tmp_path, "arena", "goal", "sipp", 0, [100], [0.5])
     assert main(["report", "--atari", str(arena), "--out", str(tmp_path / "o")]) == 2
     assert "Atari runs only" in capsys.readouterr().err
+
+
+def test_runs_without_a_finished_episode_are_skipped_with_a_note(tmp_path, capsys):
+    make_run(tmp_path, "a", "goal", "ppo", 0, [1000, 2000], [0.2, 0.4])
+    young = make_run(tmp_path, "b", "goal", "ppo", 1, [1000, 2000], [0.0, 0.0])
+    with open(young / "metrics.csv") as f:
+        text = f.read().replace(",0.0,0.0,500.0", ",,0.0,500.0")  # success_rate empty: no episode yet
+    (young / "metrics.csv").write_text(text)
+    assert main(["report", str(tmp_path), "--out", str(tmp_path / "out")]) == 0
+    assert "skipping" in capsys.readouterr().err
+    rows = read_csv(tmp_path / "out" / "final.csv")
+    assert len(rows) == 1 and int(rows[0]["seeds"]) == 1
