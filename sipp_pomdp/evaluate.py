@@ -81,7 +81,7 @@ def run(args: argparse.Namespace) -> int:
         env_config["name"] = str(files[0].resolve())
     elif args.task:
         env_config["name"] = args.task
-    result = evaluate(policy, env_config, args.episodes or 100, args.num_envs, args.deterministic)
+    result = evaluate(policy, env_config, args.episodes or 100, args.num_envs, args.deterministic, progress=True)
     print(format_result(result, args.source))
     if args.output:
         from sipp_pomdp.agent.checkpoint import atomic_write_text
@@ -145,9 +145,11 @@ def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, floa
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, deterministic: bool = False) -> dict:
+def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, deterministic: bool = False,
+             progress: bool = False) -> dict:
     """Play ``episodes`` episodes with the fixed evaluation seeds -> results and summary."""
     import numpy as np
+    from tqdm import tqdm
 
     from sipp_pomdp.agent.environments import evaluation_seeds, make_env_fns
 
@@ -170,6 +172,7 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
             returns[i], lengths[i] = 0.0, 0
         next_episode += 1
 
+    bar = tqdm(total=episodes, desc="evaluate", unit="episode", disable=not progress, leave=False)
     try:
         for i in range(len(envs)):
             begin(i)
@@ -188,8 +191,10 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
                         "passed": None if info.get("passed") is None else bool(info["passed"]),
                         "arena_index": None if info.get("arena_index") is None else int(info["arena_index"]),
                     }
+                    bar.update(1)
                     begin(i)
     finally:
+        bar.close()
         for env in envs:
             env.close()
     return summarize(results, env_config, deterministic)
