@@ -170,25 +170,25 @@ def _number(value: Any, where: _Where, line: int, **ctx) -> float:
     return float(value)
 
 
-def _vector(value: Any, where: _Where, line: int, **ctx) -> Vector3:
-    if not isinstance(value, _Node) or value.tag not in ("!Vector3", ""):
-        raise where.error(line, f"expected !Vector3 {{x: .., y: .., z: ..}}, got {value!r}", **ctx)
+def _components(value: Any, tag: str, keys: str, where: _Where, line: int, **ctx) -> tuple[list[float], int]:
+    """The numbers of a ``!Vector3`` / ``!RGB`` mapping (missing keys are 0) and its line."""
+    braces = ", ".join(f"{k}: .." for k in keys)
+    if not isinstance(value, _Node) or value.tag not in (tag, ""):
+        raise where.error(line, f"expected {tag} {{{braces}}}, got {value!r}", **ctx)
     line = value.line or line
-    unknown = set(value) - {"x", "y", "z"}
+    unknown = set(value) - set(keys)
     if unknown:
-        raise where.error(line, f"!Vector3 has unknown keys {sorted(unknown)}; expected x, y, z", **ctx)
-    comps = [_number(value.get(k, 0), where, _line_of(value, k, line), **ctx) for k in "xyz"]
+        raise where.error(line, f"{tag} has unknown keys {sorted(unknown)}; expected {', '.join(keys)}", **ctx)
+    return [_number(value.get(k, 0), where, _line_of(value, k, line), **ctx) for k in keys], line
+
+
+def _vector(value: Any, where: _Where, line: int, **ctx) -> Vector3:
+    comps, _ = _components(value, "!Vector3", "xyz", where, line, **ctx)
     return Vector3(*comps)
 
 
 def _rgb(value: Any, where: _Where, line: int, **ctx) -> RGB:
-    if not isinstance(value, _Node) or value.tag not in ("!RGB", ""):
-        raise where.error(line, f"expected !RGB {{r: .., g: .., b: ..}}, got {value!r}", **ctx)
-    line = value.line or line
-    unknown = set(value) - {"r", "g", "b"}
-    if unknown:
-        raise where.error(line, f"!RGB has unknown keys {sorted(unknown)}; expected r, g, b", **ctx)
-    comps = [_number(value.get(k, 0), where, _line_of(value, k, line), **ctx) for k in "rgb"]
+    comps, line = _components(value, "!RGB", "rgb", where, line, **ctx)
     for c in comps:
         if c != RANDOM and not 0 <= c <= 255:
             raise where.error(line, f"expected colour components in 0..255 (or -1 for random), got {c}", **ctx)

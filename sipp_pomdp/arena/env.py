@@ -289,15 +289,8 @@ class ArenaEnv(gymnasium.Env):
 
     def _info(self, done: bool) -> dict:
         agent = self.agent_position
-        goals = self.goal_positions() if len(self.world.goals) > 1 or self._eaten.any() else None
-        if goals is None and self.world.goals and self.world.goals[0].reward > 0:
-            g = self.world.goals[0]
-            p = self.data.xpos[g.body]
-            goal = np.array([p[0], p[2] - g.radius, p[1]])
-        elif goals is not None and len(goals):
-            goal = goals[np.argmin(((goals - agent) ** 2).sum(axis=1))]
-        else:
-            goal = np.full(3, np.nan)
+        goals = self.goal_positions()
+        goal = goals[np.argmin(((goals - agent) ** 2).sum(axis=1))] if len(goals) else np.full(3, np.nan)
         passed = None
         if done and self._arena.pass_mark is not None:
             passed = bool(self._score >= self._arena.pass_mark)
