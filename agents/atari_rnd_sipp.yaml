@@ -51,6 +51,6 @@ rnd:                      # Random Network Distillation (Burda et al. 2018)
 train:
   log_every: 1            # iterations (rollout + update) per metrics.csv row
   checkpoint_every: 1000000 # live steps between checkpoints (a killed run resumes from the last one)
-  torch_threads: 0        # torch threads for the update; 0 = the CPU cores not busy at start (at least 1)
+  torch_threads: 0        # torch threads for the update; 0 = the cores this process may use (pin with taskset)
 
 overrides: {}             # per-game changes, keyed by game name as given to --atari

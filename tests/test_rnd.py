@@ -63,6 +63,28 @@ def test_update_proportion_masks_samples():
         rnd.predictor_loss(frames, 0.0)
 
 
+def test_partial_update_is_the_mean_error_of_the_chosen_samples_and_their_gradient():
+    """Only the chosen quarter goes through the networks: loss and gradient are
+    those of the masked mean over the whole batch (CleanRL's formulation)."""
+    rnd = RND()
+    frames = torch.randint(0, 255, (64, 1, 84, 84), dtype=torch.uint8)
+    torch.manual_seed(3)
+    loss = rnd.predictor_loss(frames, 0.25)
+    loss.backward()
+    grads = [p.grad.clone() for p in rnd.predictor.parameters()]
+    rnd.predictor.zero_grad()
+    torch.manual_seed(3)
+    mask = (torch.rand(64) < 0.25).float()
+    assert 0 < mask.sum() < 64
+    x = rnd.normalize(frames)
+    errors = (rnd.predictor(x) - rnd.target(x).detach()).pow(2).mean(1)
+    masked = (errors * mask).sum() / mask.sum()
+    masked.backward()
+    assert loss.item() == pytest.approx(masked.item(), rel=1e-5)
+    for got, want in zip(grads, (p.grad for p in rnd.predictor.parameters())):
+        torch.testing.assert_close(got, want, rtol=1e-4, atol=1e-6)
+
+
 def test_observation_statistics_are_running_mean_and_std_and_inputs_are_clipped():
     rng = np.random.default_rng(1)
     rnd = RND()

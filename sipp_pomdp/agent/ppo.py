@@ -39,17 +39,20 @@ from sipp_pomdp.agent.storage import RolloutStorage
 
 
 def auto_threads() -> int:
-    """Torch threads for the update: the CPU cores not already busy. On a shared
-    machine a thread more than there are free cores makes every op wait for a
-    descheduled thread (measured here: 2 threads on 2 busy cores ran the
-    update 6x slower than 1)."""
-    cores = os.cpu_count() or 1
-    try:
-        busy = round(os.getloadavg()[0])
-    except OSError:
-        busy = 0
-    return max(1, min(cores, cores - busy))
+    """Torch threads for the update: the cores this process may run on.
 
+    That is every core unless the process was pinned (``taskset -c 0 ...``,
+    a cluster's cpuset), which is how to run two trainings side by side: a
+    thread more than there are free cores makes every op wait for a
+    descheduled thread (measured here: 2 threads on 2 busy cores ran the
+    update 6x slower than 1). An earlier rule subtracted the load average at
+    start, which ran a lone training single-threaded when another job had
+    just finished.
+    """
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):  # not Linux
+        return max(1, os.cpu_count() or 1)
 
 
 def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,

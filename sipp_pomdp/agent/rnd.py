@@ -154,12 +154,16 @@ class RND(nn.Module):
         """
         if not 0.0 < update_proportion <= 1.0:
             raise ValueError(f"update_proportion must be in (0, 1], got {update_proportion}")
-        x = self.normalize(frames)
+        frames = self._as_frames(frames)
+        # The unchosen samples add nothing to the loss or its gradient, so only
+        # the chosen ones go through the two networks: with CleanRL's 0.25 this
+        # skips three quarters of the predictor's (and target's) work.
+        chosen = torch.rand(frames.shape[0], device=frames.device) < update_proportion
+        x = self.normalize(frames[chosen])
         with torch.no_grad():
             target = self.target(x)
         error = (self.predictor(x) - target).pow(2).mean(dim=1)
-        mask = (torch.rand(error.shape[0], device=error.device) < update_proportion).float()
-        return (error * mask).sum() / mask.sum().clamp(min=1.0)
+        return error.sum() / max(x.shape[0], 1)
 
 
 @torch.no_grad()
