@@ -254,3 +254,25 @@ def test_env_worker_processes_step_like_in_process_slots():
                 assert (a[i].final_obs is None) == (b[i].final_obs is None)
     finally:
         workers.close()
+
+
+def test_after_the_rnd_warm_up_every_slot_starts_its_first_episode_from_a_reset():
+    """The warm-up's random steps leave the envs mid-episode; the first live episodes (and the
+    first ones REPLAY stores) must still start from the reset frame of the run's seeds."""
+    torch.manual_seed(6)
+    cfg = _agent_config(**{"ppo.n_steps": 8, "ppo.epochs": 1, "rnd.enabled": "true", "rnd.init_steps": 8,
+                           "replay.buffer_size": 4, "replay.prob": 0.0})
+    seeds = [10, 11]
+    ppo = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=6)
+    ppo.start(seeds)
+    assert ppo.live_steps == 16  # the warm-up's steps are still interactions
+    reset_obs = [make_stacked(fixed_length=6).reset(seed=s)[0] for s in seeds]
+    for i in range(2):
+        assert np.array_equal(ppo.live_obs[i], reset_obs[i])
+    stats = ppo.collect()
+    assert [e["length"] for e in stats["finished"]] == [6, 6]  # whole episodes, not the warm-up's remainder
+    stored = sorted(ppo.buffer.episodes, key=lambda e: e.arrival)
+    assert len(stored) == 2
+    for i, episode in enumerate(stored):
+        assert np.array_equal(episode.frames[0], reset_obs[i][-1])
+        assert len(episode) == 6

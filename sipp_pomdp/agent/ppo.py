@@ -182,10 +182,17 @@ class PPO:
     # ------------------------------------------------------------------ slots
 
     def start(self, seeds: list[int], rnd_warm_up: bool = True) -> None:
-        """Reset the envs; with RND, first initialise its observation statistics."""
+        """Reset the envs; with RND, first initialise its observation statistics.
+
+        The warm-up's random steps leave every env mid-episode, so the envs are
+        reset again with the same ``seeds`` afterwards: the first episode of
+        every slot (the first REPLAY may store, the first one counted) starts
+        from a reset, exactly as without RND.
+        """
         self.live_obs = self.envs.reset(seeds)
         if self.rnd is not None and rnd_warm_up and self.rnd_cfg["init_steps"] > 0:
             self._rnd_warm_up(self.rnd_cfg["init_steps"])
+            self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
         for i in range(self.num_envs):
