@@ -164,9 +164,9 @@ def test_paper_values_and_task_overrides():
 
 
 def test_set_overrides_and_errors():
-    config = resolve_config("ppo", "arena", "goal", 3, sets=["ppo.lr=3e-4", "replay.prob=1", "env.max_steps=50",
+    config = resolve_config("ppo", "arena", "goal", 3, sets=["ppo.lr=3e-4", "replay.prob=0.9", "env.max_steps=50",
                                                               "ppo.reward_clip=1", "total_steps=1000"])
-    assert config["agent"]["ppo"]["lr"] == 3e-4 and config["agent"]["replay"]["prob"] == 1.0
+    assert config["agent"]["ppo"]["lr"] == 3e-4 and config["agent"]["replay"]["prob"] == 0.9
     assert config["env"]["max_steps"] == 50 and config["total_steps"] == 1000 and config["seed"] == 3
     with pytest.raises(ConfigError, match="unknown key"):
         resolve_config("ppo", "arena", "goal", 0, sets=["ppo.learning_rate=1"])
@@ -178,6 +178,15 @@ def test_set_overrides_and_errors():
         resolve_config("ppo", "arena", "goal", 0, sets=["replay.logp=one"])
     with pytest.raises(ConfigError, match="no agent preset named"):
         resolve_config("nonesuch", "arena", "goal", 0)
+
+
+@pytest.mark.parametrize("prob", [1.0, 1.5, -0.1])
+def test_replay_prob_must_leave_room_for_live_steps(prob):
+    # epsilon = 1: once the buffer holds an episode every slot replays forever, live steps stop
+    # and the step budget is never reached; the error names the field and says why
+    with pytest.raises(ConfigError, match=r"replay\.prob must be in \[0, 1\).*replayed steps are not live steps"):
+        resolve_config("sipp_replay", "arena", "goal", 0, sets=[f"replay.prob={prob}"])
+    assert resolve_config("sipp_replay", "arena", "goal", 0, sets=["replay.prob=0.99"])["agent"]["replay"]["prob"] == 0.99
 
 
 def test_a_misspelt_task_fails_before_writing_anything(tmp_path):

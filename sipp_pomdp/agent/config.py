@@ -183,8 +183,10 @@ def validate(config: dict) -> None:
         raise ConfigError(f"ppo.minibatches={ppo['minibatches']} exceeds the batch of "
                           f"n_steps x num_envs = {ppo['n_steps'] * config['num_envs']} samples")
     replay = config["agent"]["replay"]
-    if not 0.0 <= replay["prob"] <= 1.0:
-        raise ConfigError(f"replay.prob must be in [0, 1], got {replay['prob']}")
+    if not 0.0 <= replay["prob"] < 1.0:
+        raise ConfigError(f"replay.prob must be in [0, 1), got {replay['prob']}: it is the chance that a slot "
+                          "replays at an episode boundary, and replayed steps are not live steps, so at 1 no "
+                          "slot acts live again once the buffer holds an episode and total_steps is never reached")
     if replay["logp"] not in ("current", "zero"):
         raise ConfigError(f"replay.logp must be 'current' or 'zero', got {replay['logp']!r}")
     if replay["buffer_size"] < 1:
