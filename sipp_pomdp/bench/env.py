@@ -5,9 +5,19 @@ the same actions, doing only what an agent step must: set the servo targets,
 ``frame_skip`` frames of ``mj_step`` and one render (update scene, render,
 read pixels) with the same GL context, no Python beyond the loop. The env and
 the raw loop are measured in alternating rounds so machine drift hits both
-alike; the ratio is what to read. Vector envs (async, one process per copy)
-report total agent steps/s. ``--memory-steps N`` also samples one env's
-resident memory over N steps.
+alike; the ratio is what to read.
+
+Scaling over processes is measured two ways, each against one process in the
+same block. ``--processes``: N independent processes, each stepping its own
+env flat out over the same wall-clock window (what N trainings or N
+evaluation workers get); all play the same start and actions as the single
+process, so the ratio is scaling alone. ``--vector``: one async vector env of N copies,
+stepped in lockstep as an RL learner steps it: every step waits for the
+slowest copy, and what a frame costs depends on the view, so lockstep loses
+what the per-step spread costs. The lockstep bound printed beside it is that
+cost alone: N / E[max of N copies' step times], from step times measured one
+process at a time. ``--memory-steps N`` also samples one env's resident
+memory over N steps.
 """
 
 from __future__ import annotations
@@ -22,6 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: the five)")
     parser.add_argument("--steps", type=int, default=1000, help="agent steps per measurement round")
     parser.add_argument("--rounds", type=int, default=3, help="alternating env/raw rounds (best is kept)")
+    parser.add_argument("--processes", type=int, nargs="*", default=[2],
+                        help="independent processes stepping at the same time (none: skip)")
+    parser.add_argument("--seconds", type=float, default=8.0, help="wall-clock window of a --processes measurement")
     parser.add_argument("--vector", type=int, nargs="*", default=[2, 4, 8], help="vector env sizes")
     parser.add_argument("--vector-steps", type=int, default=300, help="vector steps per measurement")
     parser.add_argument("--memory-steps", type=int, default=0, help="also track RSS over this many steps")
@@ -101,6 +114,73 @@ def _vector_rate(task: str, n: int, steps: int) -> float:
     return rate
 
 
+def _process_worker(task: str, seed: int, seconds: float, barrier, results) -> None:
+    """One of N processes: build, warm up, wait for the others, then step flat out for ``seconds``."""
+    import numpy as np
+
+    from sipp_pomdp.envs import make_env
+
+    env = make_env(task)
+    env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    _env_rate(env, rng.integers(0, 9, size=50))
+    barrier.wait()
+    steps, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        _, _, terminated, truncated, _ = env.step(int(rng.integers(0, 9)))
+        steps += 1
+        if terminated or truncated:
+            env.reset()
+    results.put(steps / (time.perf_counter() - start))
+    env.close()
+
+
+def _independent_rate(task: str, n: int, seconds: float) -> float:
+    """Total agent steps/s of ``n`` processes, each with its own env, over the same window."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("forkserver")
+    barrier, results = ctx.Barrier(n), ctx.Queue()
+    # every process plays the same start and actions as the single one, so the
+    # ratio measures scaling alone (views differ in cost from start to start)
+    procs = [ctx.Process(target=_process_worker, args=(task, 0, seconds, barrier, results)) for _ in range(n)]
+    for proc in procs:
+        proc.start()
+    rates = [results.get(timeout=seconds + 120) for _ in procs]
+    for proc in procs:
+        proc.join()
+    return float(sum(rates))
+
+
+def _step_times(task: str, seed: int, steps: int):
+    """Wall time of each step of one copy of a vector env's env (frame stack included), in this process."""
+    import numpy as np
+
+    from sipp_pomdp.envs import make_vector_env
+
+    venv = make_vector_env(task, num_envs=1, vectorization="sync")
+    venv.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    for _ in range(20):
+        venv.step(rng.integers(0, 9, size=1))
+    times = np.empty(steps)
+    for i in range(steps):
+        action = rng.integers(0, 9, size=1)
+        start = time.perf_counter()
+        venv.step(action)
+        times[i] = time.perf_counter() - start
+    venv.close()
+    return times
+
+
+def lockstep_bound(step_times) -> float:
+    """Steps/s of copies stepped in lockstep with a free core each: N / E[max_i t_i] over aligned steps."""
+    import numpy as np
+
+    times = np.stack(step_times)
+    return times.shape[0] / float(times.max(axis=0).mean())
+
+
 def _rss_mb() -> float:
     with open(f"/proc/{os.getpid()}/status") as f:
         for line in f:
@@ -142,15 +222,30 @@ def run(args) -> int:
         env.close()
     print(f"(GL backend: {backend_in_use()})")
 
-    if args.vector:
+    if args.processes or args.vector:
         task = tasks[0]
-        print(f"\nvector env ({task}, async, one process per copy; {os.cpu_count()} CPUs)")
-        print(f"{'copies':>6} {'total steps/s':>14}")
+        seconds = args.seconds
+        one = _independent_rate(task, 1, seconds)
+        print(f"\nscaling ({task}; {os.cpu_count()} CPUs): one process steps {one:.0f}/s")
+        rows.append({"measure": "processes", "task": task, "envs": 1, "steps_per_s": round(one, 1),
+                     "raw_mujoco_per_s": "", "ratio": 1.0})
+        print(f"{'measure':<34} {'total steps/s':>14} {'x one':>6}")
+        for n in args.processes:
+            rate = _independent_rate(task, n, seconds)
+            rows.append({"measure": "processes", "task": task, "envs": n, "steps_per_s": round(rate, 1),
+                         "raw_mujoco_per_s": "", "ratio": round(rate / one, 3)})
+            print(f"{f'{n} independent processes':<34} {rate:>14.0f} {rate / one:>6.2f}")
+        if args.vector:
+            times = [_step_times(task, seed, args.vector_steps) for seed in range(max(args.vector))]
         for n in args.vector:
             rate = _vector_rate(task, n, args.vector_steps)
+            bound = lockstep_bound(times[:n])
             rows.append({"measure": "vector", "task": task, "envs": n, "steps_per_s": round(rate, 1),
-                         "raw_mujoco_per_s": "", "ratio": ""})
-            print(f"{n:>6} {rate:>14.0f}")
+                         "raw_mujoco_per_s": "", "ratio": round(rate / one, 3)})
+            rows.append({"measure": "lockstep_bound", "task": task, "envs": n, "steps_per_s": round(bound, 1),
+                         "raw_mujoco_per_s": "", "ratio": round(bound / one, 3)})
+            print(f"{f'async vector env of {n} (lockstep)':<34} {rate:>14.0f} {rate / one:>6.2f}"
+                  f"   lockstep bound {bound:.0f}/s with a free core per copy")
 
     if args.memory_steps:
         env = ArenaEnv(resolve_arena(tasks[0]))
