@@ -22,7 +22,7 @@ ppo:
   epochs: 4               # passes over each rollout (CleanRL)
   minibatches: 4          # minibatches per pass (CleanRL)
   clip: 0.1               # policy probability-ratio clip (CleanRL)
-  value_clip: 0.1         # extrinsic value clip, CleanRL's clip_vloss with clip_coef (CleanRL)
+  value_clip: 0.1         # extrinsic value clip, CleanRL's clip_vloss with clip_coef; the intrinsic value loss is never clipped (CleanRL)
   vf_coef: 0.5            # weight of the value losses (CleanRL)
   ent_coef: 0.001         # weight of the entropy bonus (CleanRL)
   max_grad_norm: 0.5      # clip the global gradient norm (CleanRL)

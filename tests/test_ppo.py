@@ -63,6 +63,22 @@ def test_ppo_loss_normalises_advantages_and_unclipped_value():
     assert stats["value_loss"].item() == pytest.approx(0.5 * (1.0 + 0.0) / 2)
 
 
+def test_intrinsic_value_loss_is_unclipped_as_in_cleanrl():
+    # both values moved far beyond the clip range (0.15) towards their returns: the clipped
+    # (extrinsic) loss keeps the clipped error, the intrinsic one is CleanRL's plain
+    # 0.5 * mean squared error (ppo_rnd_envpool.py's int_v_loss)
+    logp = torch.log(torch.tensor([0.5, 0.5]))
+    moved, old, returns = torch.tensor([1.9, -1.0]), torch.tensor([0.0, 0.0]), torch.tensor([2.0, -1.2])
+    loss, stats = ppo_loss(logp, logp, torch.zeros(2), torch.zeros(2), new_values=moved, old_values=old,
+                           returns=returns, clip=0.15, value_clip=0.15, vf_coef=0.5, ent_coef=0.0,
+                           norm_adv=False, new_values_int=moved, returns_int=returns)
+    # extrinsic: max(0.01, (0.15-2)^2 = 3.4225), max(0.04, (-0.15+1.2)^2 = 1.1025) -> 0.5 * mean = 1.13125
+    assert stats["value_loss"].item() == pytest.approx(1.13125)
+    # intrinsic: 0.5 * mean(0.01, 0.04) = 0.0125
+    assert stats["value_loss_int"].item() == pytest.approx(0.0125)
+    assert loss.item() == pytest.approx(0.5 * (1.13125 + 0.0125))
+
+
 def test_network_takes_uint8_stacks_and_orders_channels_frame_major():
     torch.manual_seed(0)
     net = ActorCritic((4, 84, 84, 3), 9)

@@ -7,8 +7,9 @@ Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
    way the current network gives the value and log-probability.
 2. ``compute_advantages``: GAE over extrinsic rewards (episodic) and, with
    RND, over intrinsic rewards (non-episodic), mixed by their coefficients.
-3. ``update``: epochs x minibatches of the clipped policy loss, clipped value
-   loss(es), entropy bonus (and RND's predictor loss), with advantage
+3. ``update``: epochs x minibatches of the clipped policy loss, the
+   (clipped) extrinsic value loss, entropy bonus (and, with RND, the
+   unclipped intrinsic value loss and the predictor loss), with advantage
    normalisation and gradient-norm clipping.
 
 REPLAY (SIPP, "Match or Replay"; DESIGN.md): at every episode boundary a
@@ -89,9 +90,14 @@ def clipped_value_loss(new_values: torch.Tensor, old_values: torch.Tensor, retur
 def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.Tensor, entropy: torch.Tensor,
              new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor, *,
              clip: float, value_clip: float | None, vf_coef: float, ent_coef: float,
-             norm_adv: bool) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+             norm_adv: bool, new_values_int: torch.Tensor | None = None,
+             returns_int: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The clipped surrogate objective as one loss to minimise:
-    policy loss - ent_coef * entropy + vf_coef * value loss."""
+    policy loss - ent_coef * entropy + vf_coef * (value loss [+ intrinsic value loss]).
+
+    The extrinsic value loss is clipped by ``value_clip``; RND's intrinsic one
+    (given ``new_values_int`` and ``returns_int``) is the plain squared error,
+    as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``)."""
     if norm_adv:
         advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
     log_ratio = new_logp - old_logp
@@ -100,6 +106,10 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
     value_loss = clipped_value_loss(new_values, old_values, returns, value_clip)
     entropy_mean = entropy.mean()
     loss = policy_loss - ent_coef * entropy_mean + vf_coef * value_loss
+    value_loss_int = None
+    if new_values_int is not None:
+        value_loss_int = 0.5 * ((new_values_int - returns_int) ** 2).mean()  # unclipped, as CleanRL
+        loss = loss + vf_coef * value_loss_int
     with torch.no_grad():
         stats = {
             "policy_loss": policy_loss.detach(),
@@ -108,6 +118,8 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
             "approx_kl": ((ratio - 1) - log_ratio).mean(),  # Schulman's unbiased estimator
             "clip_fraction": ((ratio - 1).abs() > clip).float().mean(),
         }
+        if value_loss_int is not None:
+            stats["value_loss_int"] = value_loss_int.detach()
     return loss, stats
 
 
@@ -372,13 +384,13 @@ class PPO:
                     dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
                     dist.entropy(), new_values, batch["values"][idx], batch["returns"][idx],
                     clip=cfg["clip"], value_clip=cfg["value_clip"], vf_coef=cfg["vf_coef"],
-                    ent_coef=cfg["ent_coef"], norm_adv=cfg["norm_adv"])
+                    ent_coef=cfg["ent_coef"], norm_adv=cfg["norm_adv"],
+                    new_values_int=new_values_int,
+                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None)
                 if self.rnd is not None:
-                    value_loss_int = clipped_value_loss(new_values_int, batch["values_int"][idx],
-                                                        batch["returns_int"][idx], cfg["value_clip"])
                     rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg["update_proportion"])
-                    loss = loss + cfg["vf_coef"] * value_loss_int + rnd_loss
-                    stats["value_loss_int"], stats["rnd_loss"] = value_loss_int.detach(), rnd_loss.detach()
+                    loss = loss + rnd_loss
+                    stats["rnd_loss"] = rnd_loss.detach()
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 stats["grad_norm"] = torch.nn.utils.clip_grad_norm_(self.params, cfg["max_grad_norm"])
