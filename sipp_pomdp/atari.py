@@ -26,7 +26,11 @@ the step after a done returns the new episode's first observation with
 reward 0.
 
 ``make_atari_env(game)`` gives one such env (obs (4, 84, 84)) for code that
-steps envs one by one.
+steps envs one by one (training does: see sipp_pomdp.agent.slots).
+
+``protocol_record(env)`` is what a run keeps for provenance in
+``RUN/protocol.yaml``: the protocol's fields, the action set, the backend
+and the ale-py and Gymnasium versions.
 
 Backends: ale-py's own ``AtariVectorEnv`` (steps all games in native
 threads) when the installed ale-py has it; otherwise Gymnasium's
@@ -174,9 +178,33 @@ def make_atari_env(game: str, protocol: AtariProtocol = MACHADO_PROTOCOL) -> gym
 
     ``AtariPreprocessing`` + ``FrameStackObservation(padding_type="reset")``
     over ale-py's ``AtariEnv``; frame for frame the same as one env of
-    ``make_atari_vector_env``. Seed it with ``reset(seed=...)``.
+    ``make_atari_vector_env``. Seed it with ``reset(seed=...)``. Like the
+    vector env it carries ``game``, ``protocol`` and ``backend``.
     """
-    return _make_single_env(rom_id(game), protocol)
+    rom = rom_id(game)
+    env = _make_single_env(rom, protocol)
+    env.game, env.protocol, env.backend = rom, protocol, "gymnasium"
+    return env
+
+
+def protocol_record(env) -> dict:
+    """How ``env`` (from ``make_atari_env`` or ``make_atari_vector_env``) plays
+    its game, as plain data for a run's protocol.yaml: the ``AtariProtocol``
+    fields, the derived step cap and action set, the backend ("ale": ale-py's
+    native vector env; "gymnasium": ``AtariPreprocessing`` +
+    ``FrameStackObservation`` over ale-py's ``AtariEnv``) and the versions."""
+    protocol = env.protocol
+    space = env.single_action_space if hasattr(env, "single_action_space") else env.action_space
+    return {
+        "game": env.game,
+        **dataclasses.asdict(protocol),
+        "max_agent_steps_per_episode": protocol.max_agent_steps_per_episode,
+        "action_set": "full" if protocol.full_action_space else "minimal",
+        "num_actions": int(space.n),
+        "backend": env.backend,
+        "ale_py": _ale_version(),
+        "gymnasium": gym.__version__,
+    }
 
 
 def _make_single_env(rom: str, protocol: AtariProtocol):

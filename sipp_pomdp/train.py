@@ -1,6 +1,8 @@
 """`sipp-pomdp train`: a preset and an env -> a run directory.
 
     RUN/config.yaml            the fully resolved config
+    RUN/protocol.yaml          Atari only: the ALE protocol, backend and versions (provenance;
+                               kept apart from config.yaml, which --resume compares)
     RUN/metrics.csv            one row per logging interval (x-axis: live_steps)
     RUN/tb/                    TensorBoard events of the same numbers
     RUN/checkpoints/step_*.pt  the network every train.checkpoint_every live steps
@@ -170,6 +172,30 @@ def _prepare_new_run_dir(run_dir: Path, config: dict) -> None:
     atomic_write_text(run_dir / "config.yaml", dump(config))
 
 
+def _write_protocol_if_missing(run_dir: Path, config: dict, live_steps: int) -> None:
+    """Atari runs: RUN/protocol.yaml, how the envs play the game (sipp_pomdp.atari.protocol_record),
+    read from a freshly built env. Written once, atomically; a run from before this file existed
+    gets it on its next resume, with a note saying so."""
+    if config["env"]["kind"] != "atari" or (run_dir / "protocol.yaml").exists():
+        return
+    import yaml
+
+    from sipp_pomdp.agent.checkpoint import atomic_write_text
+    from sipp_pomdp.agent.environments import make_env
+    from sipp_pomdp.atari import protocol_record
+
+    env = make_env(config["env"])
+    try:
+        record = protocol_record(env)
+    finally:
+        env.close()
+    record["recorded"] = ("when the run started" if live_steps == 0 else
+                          f"on resume at live step {live_steps}: the run predates protocol.yaml, so this is "
+                          "the protocol of the code that resumed it")
+    header = "# The Atari protocol of this run's envs (provenance only: --resume compares config.yaml)\n"
+    atomic_write_text(run_dir / "protocol.yaml", header + yaml.safe_dump(record, sort_keys=False))
+
+
 def _truncate_metrics(path: Path, columns: list[str], live_steps: int) -> None:
     """Keep the complete rows up to the checkpoint's live step; drop the rest
     (rows written after the checkpoint, or one cut short by a kill)."""
@@ -310,6 +336,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     if state is not None:
         ppo.load_state_dict(state["ppo"])
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
+    _write_protocol_if_missing(run_dir, config, ppo.live_steps)
     columns = BASE_COLUMNS + (RND_COLUMNS if ppo.rnd is not None else [])
     if state is not None or restart_in_place:
         _truncate_metrics(run_dir / "metrics.csv", columns, ppo.live_steps if state is not None else -1)

@@ -187,6 +187,7 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
     from sipp_pomdp.agent.config import resolve_config
     from sipp_pomdp.train import train
 
+    full_length_env = atari.make_atari_env
     # 50-step episodes, so that many finish in a short run (and score: random Asterix always does)
     monkeypatch.setattr(atari, "make_atari_env",
                         functools.partial(atari.make_atari_env, protocol=AtariProtocol(max_frames_per_episode=200)))
@@ -225,4 +226,45 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
     obs, _ = env.reset()
     actions = policy.act(obs)
     assert actions.shape == (2,) and ((0 <= actions) & (actions < env.single_action_space.n)).all()
+    num_actions = int(env.single_action_space.n)
     env.close()
+
+    # RUN/protocol.yaml: how the envs played the game (this run's shortened frame cap included),
+    # kept out of config.yaml so that --resume's comparison of configs is unchanged
+    import ale_py
+    import gymnasium as gym
+
+    protocol = yaml.safe_load((run_dir / "protocol.yaml").read_text())
+    machado = {"game": "asterix", "repeat_action_probability": 0.25, "frameskip": 4, "frame_size": 84,
+               "grayscale": True, "frame_stack": 4, "terminal_on_life_loss": False,
+               "max_frames_per_episode": 108_000, "max_agent_steps_per_episode": 27_000,
+               "full_action_space": False, "action_set": "minimal", "num_actions": num_actions,
+               "noop_max": 0, "fire_reset": False, "maxpool": True, "reward_clipping": False,
+               "backend": "gymnasium", "ale_py": ale_py.__version__, "gymnasium": gym.__version__}
+    assert protocol == {**machado, "max_frames_per_episode": 200, "max_agent_steps_per_episode": 50,
+                        "recorded": "when the run started"}
+    unshortened_env = full_length_env("Asterix")
+    unshortened = atari.protocol_record(unshortened_env)
+    unshortened_env.close()
+    assert unshortened == machado  # what a real run records
+    assert "protocol" not in stored and not any(k in stored["env"] for k in ("frameskip", "backend"))
+
+    # a run from before protocol.yaml (here: killed after its last checkpoint) resumes and gets one
+    (run_dir / "protocol.yaml").unlink()
+    (run_dir / "final.pt").unlink()
+    config_text = (run_dir / "config.yaml").read_text()
+    train(config, run_dir, resume=True, progress=False)
+    assert (run_dir / "final.pt").is_file() and (run_dir / "config.yaml").read_text() == config_text
+    resumed = yaml.safe_load((run_dir / "protocol.yaml").read_text())
+    assert resumed["recorded"].startswith(f"on resume at live step {rows[-1]['live_steps']}")
+    assert {k: v for k, v in resumed.items() if k != "recorded"} == {k: v for k, v in protocol.items()
+                                                                     if k != "recorded"}
+    assert not list(run_dir.glob(".*.tmp*"))  # written atomically: no temp file left
+
+    # report reads the run as before
+    from sipp_pomdp import report
+
+    assert report.find_run_dirs([tmp_path]) == [run_dir.resolve()]
+    loaded_run = report.load_run(run_dir)
+    assert (loaded_run.env_kind, loaded_run.agent, loaded_run.last_step) == (
+        "atari", "atari_rnd_sipp", int(rows[-1]["live_steps"]))
