@@ -248,7 +248,10 @@ class PPO:
     @torch.inference_mode()
     def collect(self) -> dict:
         """Fill the storage with one rollout -> stats of this rollout."""
-        torch.set_num_threads(1)
+        # The envs and the network take turns (step_many waits for every slot
+        # before the next forward), so the forward may use every core: measured
+        # here, a forward of 8 arena stacks takes 6.7 ms on 2 threads, 10.2 on 1.
+        torch.set_num_threads(self.update_threads)
         s, gamma = self.storage, self.cfg["gamma"]
         reward_clip = self.cfg["reward_clip"]
         zero_logp = self.replay_cfg["logp"] == "zero"
@@ -313,7 +316,6 @@ class PPO:
         self.next_value = self.next_value.cpu()
         self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
         stats = {}
-        torch.set_num_threads(self.update_threads)
         if self.rnd is not None:
             stats["intrinsic_reward"] = self._intrinsic_rewards()
         replayed = self.replayed_steps - replayed_before

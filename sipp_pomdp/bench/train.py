@@ -37,7 +37,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--n-steps", type=int, default=128, help="steps per env per rollout (default 128)")
     parser.add_argument("--iterations", type=int, default=3, help="timed iterations per variant (default 3)")
     parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
-    parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: free cores)")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
     parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
     parser.add_argument("--variants", nargs="*", default=["ours", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
                         help="which to run (default all)")
