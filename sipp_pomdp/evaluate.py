@@ -22,7 +22,8 @@ Z95 = 1.959963984540054
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("source", metavar="RUN_DIR|CHECKPOINT|random",
-                        help="a run directory, a checkpoint (.pt), or 'random' (uniform actions; needs --task/--arena)")
+                        help="a run directory, a checkpoint (.pt), or 'random' (uniform actions; needs "
+                             "--task, --arena or --atari)")
     parser.add_argument("--episodes", type=int, default=None,
                         help="episodes to play (default 100; with several arena files: per arena, default 1)")
     parser.add_argument("--num-envs", type=int, default=8, help="envs played side by side (default 8)")
@@ -31,6 +32,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     env.add_argument("--arena", metavar="FILE", nargs="+",
                      help="evaluate on these arena files or folders instead; with several files, every arena "
                           "of every file is played and scored against its pass mark, as in the competition")
+    env.add_argument("--atari", metavar="GAME",
+                     help="an ALE game under the run's protocol (with 'random': the random-policy baseline)")
     parser.add_argument("--lenient", action="store_true", help="skip unknown object types in arena files")
     parser.add_argument("--deterministic", action="store_true", help="take the most probable action")
     parser.add_argument("--device", default="cpu", help="torch device (default cpu)")
@@ -38,13 +41,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 class RandomPolicy:
-    """Uniform random actions over Discrete(9), reproducible per episode through ``rngs``."""
+    """Uniform random actions over ``num_actions`` (the arenas' 9 by default),
+    reproducible per episode through ``rngs``."""
+
+    def __init__(self, num_actions: int = 9):
+        self.num_actions = num_actions
 
     def act(self, obs, deterministic: bool = False, rngs=None):
         import numpy as np
 
         rngs = rngs or [np.random.default_rng() for _ in range(len(obs))]
-        return np.array([int(r.integers(9)) for r in rngs])
+        return np.array([int(r.integers(self.num_actions)) for r in rngs])
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,10 +61,17 @@ def run(args: argparse.Namespace) -> int:
         print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
         return 2
     if args.source == "random":
-        if not (args.task or args.arena):
-            print("sipp-pomdp evaluate: error: 'random' needs --task or --arena", file=sys.stderr)
+        if not (args.task or args.arena or args.atari):
+            print("sipp-pomdp evaluate: error: 'random' needs --task, --arena or --atari", file=sys.stderr)
             return 2
-        policy, config = RandomPolicy(), {"env": {"kind": "arena", "name": args.task or ""}}
+        if args.atari:
+            try:
+                policy, config = _random_atari_policy(args.atari), {"env": {"kind": "atari", "name": args.atari}}
+            except ValueError as exc:
+                print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
+                return 2
+        else:
+            policy, config = RandomPolicy(), {"env": {"kind": "arena", "name": args.task or ""}}
     else:
         try:
             policy, config = load_policy(args.source, device=args.device)
@@ -65,6 +79,16 @@ def run(args: argparse.Namespace) -> int:
             print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
             return 2
     env_config = dict(config["env"])
+    if args.atari and args.source != "random":
+        if env_config["kind"] != "atari":
+            print("sipp-pomdp evaluate: error: --atari only for agents trained on Atari", file=sys.stderr)
+            return 2
+        from sipp_pomdp.report import atari_game_name
+
+        if atari_game_name(env_config["name"]) != atari_game_name(args.atari):
+            print(f"sipp-pomdp evaluate: error: the agent was trained on {env_config['name']}, not {args.atari} "
+                  f"(its action set belongs to its game)", file=sys.stderr)
+            return 2
     if args.task or args.arena:
         if env_config["kind"] != "arena":
             print("sipp-pomdp evaluate: error: --task/--arena only for agents trained on arenas", file=sys.stderr)
@@ -88,6 +112,17 @@ def run(args: argparse.Namespace) -> int:
 
         atomic_write_text(Path(args.output), json.dumps(result, indent=2) + "\n")
     return 0
+
+
+def _random_atari_policy(game: str) -> RandomPolicy:
+    """Uniform actions over ``game``'s minimal action set (what the agents choose from)."""
+    from sipp_pomdp.atari import make_atari_env
+
+    env = make_atari_env(game)
+    try:
+        return RandomPolicy(int(env.action_space.n))
+    finally:
+        env.close()
 
 
 def _run_competition(policy, env_config: dict, files, args) -> int:

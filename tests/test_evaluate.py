@@ -75,3 +75,26 @@ def test_pass_fail_per_arena():
     assert s["pass_by_arena"] == {"0": {"episodes": 3, "passed": 3, "pass_rate": 1.0},
                                   "1": {"episodes": 3, "passed": 1, "pass_rate": 1 / 3}}
     assert s["success_rate"] == 0.5
+
+
+def test_random_atari_baseline_acts_over_the_games_minimal_action_set():
+    """`evaluate random --atari GAME` is the baseline the Atari runs are judged against:
+    uniform over the actions the agents choose from, and reproducible by seed."""
+    import numpy as np
+
+    from sipp_pomdp.evaluate import RandomPolicy, _random_atari_policy
+
+    assert _random_atari_policy("Gravitar").num_actions == 18
+    pong = _random_atari_policy("Pong")
+    assert pong.num_actions == 6
+    acts = pong.act(np.zeros((200, 1)), rngs=[np.random.default_rng(k) for k in range(200)])
+    assert set(acts.tolist()) == set(range(6))
+    again = RandomPolicy(6).act(np.zeros((1, 1)), rngs=[np.random.default_rng(0)])
+    assert again[0] == pong.act(np.zeros((1, 1)), rngs=[np.random.default_rng(0)])[0]
+
+
+def test_cli_random_atari_rejects_an_unknown_game():
+    out = subprocess.run([sys.executable, "-m", "sipp_pomdp", "evaluate", "random", "--atari", "NoSuchGame"],
+                         capture_output=True, text=True)
+    assert out.returncode == 2
+    assert "unknown Atari game 'NoSuchGame'" in out.stderr
