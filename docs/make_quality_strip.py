@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from make_tasks_strip import join_columns  # docs/ is on the path when run as below
 from sipp_pomdp import video
 from sipp_pomdp.envs import TASKS, make_env
 
@@ -43,11 +44,9 @@ def main() -> None:
     for task in TASKS:
         columns.append(np.vstack([video.text_bar(task, size, 30), frame(task, args.seed, "fast"),
                                   np.full((6, size, 3), 255, np.uint8), frame(task, args.seed, "high")]))
-    gap = np.full((columns[0].shape[0], 6, 3), 255, dtype=np.uint8)
-    strip = np.hstack([c for col in columns for c in (col, gap)][:-1])
     labels = np.vstack([np.full((30, 60, 3), 255, np.uint8), video.text_bar("fast", 60, size),
                         np.full((6, 60, 3), 255, np.uint8), video.text_bar("high", 60, size)])
-    imageio.imwrite(args.out, np.hstack([labels, gap, strip]))
+    imageio.imwrite(args.out, join_columns([labels, *columns]))
     print(f"wrote {args.out}")
 
 

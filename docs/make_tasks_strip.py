@@ -48,6 +48,12 @@ def task_frame(task: str, seed: int, scale: int = SCALE) -> np.ndarray:
         env.close()
 
 
+def join_columns(columns: list[np.ndarray], gap: int = 6) -> np.ndarray:
+    """Equal-height images side by side, ``gap`` white pixels between them."""
+    white = np.full((columns[0].shape[0], gap, 3), 255, dtype=np.uint8)
+    return np.hstack([c for col in columns for c in (col, white)][:-1])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=0)
@@ -55,9 +61,7 @@ def main() -> None:
     args = parser.parse_args()
     import imageio.v2 as imageio
 
-    columns = [task_frame(task, args.seed) for task in TASKS]
-    gap = np.full((columns[0].shape[0], 6, 3), 255, dtype=np.uint8)
-    strip = np.hstack([c for col in columns for c in (col, gap)][:-1])
+    strip = join_columns([task_frame(task, args.seed) for task in TASKS])
     imageio.imwrite(args.out, strip)
     print(f"wrote {args.out} ({strip.shape[1]}x{strip.shape[0]})")
 
