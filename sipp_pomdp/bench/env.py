@@ -126,11 +126,10 @@ def _process_worker(task: str, seed: int, seconds: float, barrier, results) -> N
     _env_rate(env, rng.integers(0, 9, size=50))
     barrier.wait()
     steps, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:
-        _, _, terminated, truncated, _ = env.step(int(rng.integers(0, 9)))
-        steps += 1
-        if terminated or truncated:
-            env.reset()
+    while time.perf_counter() - start < seconds:  # _env_rate's loop, in chunks until the window closes
+        chunk = rng.integers(0, 9, size=50)
+        _env_rate(env, chunk)
+        steps += len(chunk)
     results.put(steps / (time.perf_counter() - start))
     env.close()
 
