@@ -141,9 +141,9 @@ class PPO:
         self.replay_cfg = agent_config["replay"]
         self.rnd_cfg = agent_config["rnd"]
         self.device = torch.device(device)
-        # Collection runs the network on N observations between env steps: one
-        # thread is fastest there (more only spin and wait); the update's
-        # minibatches use ``update_threads`` (default: the free cores).
+        # Collection and update both use ``update_threads`` (default: the cores
+        # this process may use). Torch's thread count is per process, so each
+        # stage sets it again: PPOs with different settings can share a process.
         self.update_threads = update_threads or auto_threads()
         torch.set_num_threads(self.update_threads)
         self.envs = make_slots(env_fns, env_workers)  # env_workers > 0: envs step in worker processes
