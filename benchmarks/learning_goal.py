@@ -6,7 +6,9 @@ Runs go one at a time, interleaved (ppo seed 0, sipp_replay seed 0, ppo seed
 Each run is ``sipp-pomdp train`` with the same live-step budget; a run that
 passes ``--time-limit`` is stopped (SIGTERM) and continued with --resume the
 next time this script is started, so the benchmark can be spread over
-several sittings. At the end (or with --summary-only) it prints, per agent,
+several sittings; a larger ``--steps`` trains the existing runs longer
+(the learning rate is constant, so nothing already trained depends on the
+budget). At the end (or with --summary-only) it prints, per agent,
 the success rate at a few live-step marks and the final success (mean of
 the episodes in each run's last 10% of steps) as mean +- std over seeds, and
 writes curves and tables with ``sipp-pomdp report``.
@@ -35,11 +37,11 @@ def run_dir(out: Path, agent: str, seed: int) -> Path:
 def train(out: Path, agent: str, seed: int, steps: int, num_envs: int, time_limit: float, extra: list[str]) -> str:
     """Start or continue one run; returns 'done', 'stopped' or 'failed'."""
     rd = run_dir(out, agent, seed)
-    if (rd / "final.pt").exists():
+    if (rd / "final.pt").exists() and budget(rd) == steps:
         return "done"
     cmd = [sys.executable, "-m", "sipp_pomdp", "train", "--no-progress"]
-    if (rd / "config.yaml").exists():
-        cmd += ["--resume", str(rd)]
+    if (rd / "config.yaml").exists():  # continue it, to a new budget if --steps changed
+        cmd += ["--resume", str(rd), "--steps", str(steps)]
     else:
         cmd += ["--task", "goal", "--agent", agent, "--seed", str(seed), "--steps", str(steps),
                 "--num-envs", str(num_envs), "--run-dir", str(rd), *extra]
@@ -52,6 +54,12 @@ def train(out: Path, agent: str, seed: int, steps: int, num_envs: int, time_limi
         proc.wait()
         return "stopped"
     return "done" if proc.returncode == 0 else "failed"
+
+
+def budget(rd: Path) -> int:
+    import yaml
+
+    return int(yaml.safe_load((rd / "config.yaml").read_text())["total_steps"])
 
 
 def read_curve(rd: Path) -> list[tuple[int, float, int]]:

@@ -14,7 +14,8 @@ A run killed at any moment (even SIGKILL) continues with --resume RUN: the
 training state comes back from latest.pt, rows of metrics.csv (and
 TensorBoard events) written after it are dropped and written again, and the
 envs start fresh episodes from new seeds (an env's mid-episode state is not
-saved).
+saved). `--resume RUN --steps N` gives the run a new budget (train longer)
+unless its learning rate anneals over the old one.
 """
 
 from __future__ import annotations
@@ -42,7 +43,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
     parser.add_argument("--agent", help=f"preset name in agents/ or a preset file (default {DEFAULT_AGENT})")
     parser.add_argument("--seed", type=int, help="run seed (default 0)")
-    parser.add_argument("--steps", type=int, help="live env steps to train for (default: the preset's total_steps)")
+    parser.add_argument("--steps", type=int, help="live env steps to train for (default: the preset's total_steps); "
+                             "with --resume, a new budget for the run")
     parser.add_argument("--num-envs", type=int, help="env slots (default: the preset's num_envs)")
     parser.add_argument("--device", default="cpu", help="torch device, e.g. cpu or cuda (default cpu)")
     parser.add_argument("--run-dir", help="where to write the run (default runs/TASK-AGENT-seedN)")
@@ -103,17 +105,18 @@ def _config_from_args(args) -> tuple[dict, Path, bool]:
     if args.resume:
         run_dir = Path(args.resume)
         stored = read_run_config(run_dir)
-        given = [env, args.agent, args.seed, args.steps, args.num_envs, args.set or None]
+        given = [env, args.agent, args.seed, args.num_envs, args.set or None]
         if any(g is not None for g in given):
             kind, name = env or (stored["env"]["kind"], stored["env"]["name"])
             asked = resolve_config(args.agent or stored["agent"]["name"], kind, name,
                                    stored["seed"] if args.seed is None else args.seed,
-                                   args.steps or stored["total_steps"], args.num_envs or stored["num_envs"],
-                                   args.set)
+                                   stored["total_steps"], args.num_envs or stored["num_envs"], args.set)
             diff = config_diff(stored, asked)
             if diff:
                 raise RunDirError(f"{run_dir} was trained with a different config, refusing to resume:\n  "
                                   + "\n  ".join(diff) + "\nstart a new run directory for a new config")
+        if args.steps is not None and args.steps != stored["total_steps"]:
+            return _new_budget(stored, args.steps, run_dir), run_dir, True
         return stored, run_dir, True
     if env is None:
         raise RunDirError("say what to train on: --task NAME, --arena FILE or --atari GAME (or --resume RUN_DIR)")
@@ -141,6 +144,42 @@ def _check_env_name(kind: str, name: str) -> None:
             rom_id(name)
     except (FileNotFoundError, ValueError) as exc:
         raise RunDirError(str(exc).strip("'\"")) from None
+
+
+def _new_budget(stored: dict, steps: int, run_dir: Path) -> dict:
+    """``--resume RUN --steps N``: the run's config with a new live-step budget (train longer).
+
+    Only the budget may change, and only where it shapes nothing already
+    trained: with learning-rate annealing the schedule so far depends on it."""
+    if steps < 1:
+        raise RunDirError(f"--steps must be positive, got {steps}")
+    if stored["agent"]["ppo"].get("anneal_lr"):
+        raise RunDirError(f"{run_dir} anneals its learning rate over total_steps={stored['total_steps']}, so a new "
+                          "budget would change the schedule it has followed; start a new run directory instead")
+    return {**stored, "total_steps": int(steps)}
+
+
+def _same_but_budget(a: dict, b: dict) -> list[str]:
+    """config_diff, ignoring total_steps (which --resume --steps may change)."""
+    from sipp_pomdp.agent.config import config_diff
+
+    return config_diff({**a, "total_steps": None}, {**b, "total_steps": None})
+
+
+def _record_budget(run_dir: Path, stored: dict, config: dict, live_steps: int) -> None:
+    """Write a changed budget into config.yaml; a final.pt from the old budget is final no more
+    (its weights stay in the step checkpoint written at the same step)."""
+    from sipp_pomdp.agent.checkpoint import atomic_write_text
+    from sipp_pomdp.agent.config import dump
+
+    if config["total_steps"] == stored["total_steps"]:
+        return
+    atomic_write_text(run_dir / "config.yaml", dump(config))
+    final = run_dir / "final.pt"
+    if live_steps < config["total_steps"] and final.exists():
+        final.unlink()
+    print(f"sipp-pomdp train: {run_dir}: budget {stored['total_steps']} -> {config['total_steps']} live steps "
+          f"(at {live_steps})", file=sys.stderr)
 
 
 def read_run_config(run_dir: Path) -> dict:
@@ -297,7 +336,6 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     from tqdm import tqdm
 
     from sipp_pomdp.agent import checkpoint
-    from sipp_pomdp.agent.config import config_diff
     from sipp_pomdp.agent.environments import make_env_fns, training_seeds
     from sipp_pomdp.agent.ppo import PPO
 
@@ -309,17 +347,22 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     state = None
     restart_in_place = resume and not (run_dir / "checkpoints" / "latest.pt").exists()
     if restart_in_place:  # killed before its first checkpoint, so before any metrics row: start over
-        if config_diff(read_run_config(run_dir), config):
+        stored = read_run_config(run_dir)
+        if _same_but_budget(stored, config):
             raise RunDirError(f"{run_dir}: config.yaml differs from the config to resume")
+        _record_budget(run_dir, stored, config, 0)
         (run_dir / "checkpoints").mkdir(exist_ok=True)
         (run_dir / "videos").mkdir(exist_ok=True)
         torch.manual_seed(config["seed"])
     elif resume:
         stored = read_run_config(run_dir)
         state = checkpoint.load(run_dir / "checkpoints" / "latest.pt")
-        diff = config_diff(stored, state["config"]) or config_diff(stored, config)
+        # the budget may differ: --resume --steps changes it, and a run killed after it did so
+        # still has the old budget in its last checkpoint
+        diff = _same_but_budget(stored, state["config"]) or _same_but_budget(stored, config)
         if diff:
             raise RunDirError(f"{run_dir}: the checkpoint's config differs from config.yaml:\n  " + "\n  ".join(diff))
+        _record_budget(run_dir, stored, config, state["live_steps"])
         for stray in (run_dir / "checkpoints").glob(".*.tmp*"):  # a checkpoint cut short by a kill
             stray.unlink()
     else:

@@ -131,6 +131,30 @@ def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_it_over(tmp_p
     assert (run_dir / "final.pt").exists()
 
 
+def test_resume_with_more_steps_trains_the_run_longer(tmp_path):
+    run_dir = tmp_path / "longer"
+    result = _train(*TINY, "--agent", "ppo", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert "budget 128 -> 256" in result.stderr
+    assert [int(r["live_steps"]) for r in _rows(run_dir)] == [128, 256]
+    assert yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"] == 256
+    assert torch.load(run_dir / "final.pt", weights_only=True)["live_steps"] == 256
+    first = torch.load(run_dir / "checkpoints" / "step_000000128.pt", weights_only=True)
+    assert first["live_steps"] == 128  # the old budget's final model is still there
+
+
+def test_resume_refuses_a_new_budget_when_the_learning_rate_anneals(tmp_path):
+    run_dir = tmp_path / "annealed"
+    config = resolve_config("ppo", "arena", "goal", 0, total_steps=128, num_envs=2, sets=["ppo.anneal_lr=true"])
+    run_dir.mkdir()
+    (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 2 and "anneals its learning rate" in result.stderr
+    assert yaml.safe_load((run_dir / "config.yaml").read_text())["total_steps"] == 128
+
+
 # ----------------------------------------------------------------- presets and --set
 
 
