@@ -75,9 +75,18 @@ def read_curve(rd: Path) -> list[tuple[int, float, int]]:
     return rows
 
 
+def last_step(rd: Path) -> int:
+    """Live steps of the run's last metrics row (rows without finished episodes count too)."""
+    path = rd / "metrics.csv"
+    if not path.exists():
+        return 0
+    with open(path, newline="") as f:
+        return max((int(r["live_steps"]) for r in csv.DictReader(f)), default=0)
+
+
 def success_between(curve, lo: float, hi: float) -> float | None:
-    """Episode-weighted success rate of the rows with lo < live_steps <= hi."""
-    sel = [(s, n) for step, s, n in curve if lo < step <= hi]
+    """Episode-weighted success rate of the rows with lo <= live_steps < hi."""
+    sel = [(s, n) for step, s, n in curve if lo <= step < hi]
     total = sum(n for _, n in sel)
     return sum(s * n for s, n in sel) / total if total else None
 
@@ -94,15 +103,15 @@ def summarize(out: Path, seeds: list[int], steps: int, marks: int = 4) -> dict:
     summary = {}
     for agent in AGENTS:
         runs = {s: read_curve(run_dir(out, agent, s)) for s in seeds}
-        reached = {s: max((step for step, _, _ in c), default=0) for s, c in runs.items()}
+        reached = {s: last_step(run_dir(out, agent, s)) for s in seeds}
         finals, bins = [], {}
         for s, curve in runs.items():
-            if reached[s] >= steps:
-                finals.append(success_between(curve, 0.9 * steps, steps))
+            if reached[s] >= steps:  # the last 10% of the run, as `sipp-pomdp report` takes it
+                finals.append(success_between(curve, 0.9 * reached[s], math.inf))
         for k in range(1, marks + 1):
-            lo, hi = (k - 1) * steps / marks, k * steps / marks
+            lo, hi = (k - 1) * steps / marks, (k * steps / marks if k < marks else math.inf)  # the last iteration may overshoot
             vals = [v for c in runs.values() if (v := success_between(c, lo, hi)) is not None]
-            bins[f"{int(lo)}-{int(hi)}"] = vals
+            bins[f"{int(lo)}-{int(k * steps / marks)}"] = vals
         summary[agent] = {"reached": reached, "final": [f for f in finals if f is not None], "bins": bins}
     return summary
 
