@@ -27,6 +27,8 @@ import sys
 import time
 from pathlib import Path
 
+from sipp_pomdp.train import read_run_config
+
 AGENTS = ("ppo", "sipp_replay")
 
 
@@ -37,7 +39,7 @@ def run_dir(out: Path, agent: str, seed: int) -> Path:
 def train(out: Path, agent: str, seed: int, steps: int, num_envs: int, time_limit: float, extra: list[str]) -> str:
     """Start or continue one run; returns 'done', 'stopped' or 'failed'."""
     rd = run_dir(out, agent, seed)
-    if (rd / "final.pt").exists() and budget(rd) == steps:
+    if (rd / "final.pt").exists() and read_run_config(rd)["total_steps"] == steps:
         return "done"
     cmd = [sys.executable, "-m", "sipp_pomdp", "train", "--no-progress"]
     if (rd / "config.yaml").exists():  # continue it, to a new budget if --steps changed
@@ -56,32 +58,19 @@ def train(out: Path, agent: str, seed: int, steps: int, num_envs: int, time_limi
     return "done" if proc.returncode == 0 else "failed"
 
 
-def budget(rd: Path) -> int:
-    import yaml
-
-    return int(yaml.safe_load((rd / "config.yaml").read_text())["total_steps"])
-
-
 def read_curve(rd: Path) -> list[tuple[int, float, int]]:
-    """(live_steps, success_rate, new_episodes) rows that have episodes."""
+    """(live_steps, success_rate, new_episodes) of every row; a row without finished
+    episodes has rate 0 and weight 0, so it counts for the steps reached only."""
     path = rd / "metrics.csv"
     if not path.exists():
         return []
     rows = []
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
-            if r.get("success_rate") not in ("", None) and int(r["new_episodes"] or 0) > 0:
-                rows.append((int(r["live_steps"]), float(r["success_rate"]), int(r["new_episodes"])))
+            has_episodes = r.get("success_rate") not in ("", None) and int(r["new_episodes"] or 0) > 0
+            rows.append((int(r["live_steps"]), float(r["success_rate"]) if has_episodes else 0.0,
+                         int(r["new_episodes"]) if has_episodes else 0))
     return rows
-
-
-def last_step(rd: Path) -> int:
-    """Live steps of the run's last metrics row (rows without finished episodes count too)."""
-    path = rd / "metrics.csv"
-    if not path.exists():
-        return 0
-    with open(path, newline="") as f:
-        return max((int(r["live_steps"]) for r in csv.DictReader(f)), default=0)
 
 
 def success_between(curve, lo: float, hi: float) -> float | None:
@@ -103,15 +92,16 @@ def summarize(out: Path, seeds: list[int], steps: int, marks: int = 4) -> dict:
     summary = {}
     for agent in AGENTS:
         runs = {s: read_curve(run_dir(out, agent, s)) for s in seeds}
-        reached = {s: last_step(run_dir(out, agent, s)) for s in seeds}
+        reached = {s: max((step for step, _, _ in c), default=0) for s, c in runs.items()}
         finals, bins = [], {}
         for s, curve in runs.items():
             if reached[s] >= steps:  # the last 10% of the run, as `sipp-pomdp report` takes it
                 finals.append(success_between(curve, 0.9 * reached[s], math.inf))
         for k in range(1, marks + 1):
-            lo, hi = (k - 1) * steps / marks, (k * steps / marks if k < marks else math.inf)  # the last iteration may overshoot
+            lo, edge = (k - 1) * steps / marks, k * steps / marks
+            hi = edge if k < marks else math.inf  # the last iteration may overshoot the budget
             vals = [v for c in runs.values() if (v := success_between(c, lo, hi)) is not None]
-            bins[f"{int(lo)}-{int(k * steps / marks)}"] = vals
+            bins[f"{int(lo)}-{int(edge)}"] = vals
         summary[agent] = {"reached": reached, "final": [f for f in finals if f is not None], "bins": bins}
     return summary
 

@@ -151,12 +151,14 @@ def _new_budget(stored: dict, steps: int, run_dir: Path) -> dict:
 
     Only the budget may change, and only where it shapes nothing already
     trained: with learning-rate annealing the schedule so far depends on it."""
-    if steps < 1:
-        raise RunDirError(f"--steps must be positive, got {steps}")
+    from sipp_pomdp.agent.config import validate
+
     if stored["agent"]["ppo"].get("anneal_lr"):
         raise RunDirError(f"{run_dir} anneals its learning rate over total_steps={stored['total_steps']}, so a new "
                           "budget would change the schedule it has followed; start a new run directory instead")
-    return {**stored, "total_steps": int(steps)}
+    config = {**stored, "total_steps": int(steps)}
+    validate(config)  # the checks a new run's budget gets (a positive total_steps)
+    return config
 
 
 def _same_but_budget(a: dict, b: dict) -> list[str]:
