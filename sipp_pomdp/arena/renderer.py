@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from sipp_pomdp.arena import gl
-from sipp_pomdp.arena.world import AGENT_GEOM_GROUP
+from sipp_pomdp.arena.world import AGENT_GEOM_GROUP, HIDDEN_GEOM_GROUP
 
 
 
@@ -38,6 +38,8 @@ class ArenaRenderer:
         self._option = mujoco.MjvOption()
         self._option_eye = mujoco.MjvOption()
         self._option_eye.geomgroup[AGENT_GEOM_GROUP] = 0
+        for option in (self._option, self._option_eye):  # collision-only geoms, such as the floor plane
+            option.geomgroup[HIDDEN_GEOM_GROUP] = 0
         self._perturb = mujoco.MjvPerturb()
         self._camera = mujoco.MjvCamera()
         self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED

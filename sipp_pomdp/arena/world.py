@@ -36,6 +36,8 @@ OUTER_WALL_RGBA = (0.55, 0.6, 0.68, 1.0)
 MAX_RENDER_SIZE = 1024  # largest offscreen image (overhead views for videos)
 
 AGENT_GEOM_GROUP = 3  # the eye camera does not draw the agent's own ball (its eye is inside it)
+HIDDEN_GEOM_GROUP = 5  # collision-only geoms (the floor plane): no view draws them
+FLOOR_VISUAL_HALF = 0.05  # half thickness of the box that draws the floor
 
 # Camera frame for a body looking along +x with +z up: camera x = -y, y = +z, -z = +x.
 _EYE_QUAT = [0.5, 0.5, -0.5, -0.5]
@@ -99,9 +101,15 @@ def _add_actuators(spec):
 
 def _add_arena_shell(spec, world_body):
     half = ARENA_SIZE / 2
+    # The floor collides as a plane but is drawn as a thin box: on Mesa's llvmpipe MuJoCo's
+    # drawing of a plane geom costs ~90% of an 84x84 frame (3.6 of 4.0 ms, whatever the
+    # resolution), a box of the same extent almost nothing, and they look the same.
     world_body.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[half + 1, half + 1, 0.1],
-                        pos=[half, half, 0], rgba=list(FLOOR_RGBA),
-                        friction=[FLOOR_FRICTION, 0.005, 0.0001], castshadow=False)  # no shadow acne
+                        pos=[half, half, 0], rgba=list(FLOOR_RGBA), group=HIDDEN_GEOM_GROUP,
+                        friction=[FLOOR_FRICTION, 0.005, 0.0001], castshadow=False)
+    world_body.add_geom(name="floor_visual", type=mujoco.mjtGeom.mjGEOM_BOX, size=[half + 1, half + 1, FLOOR_VISUAL_HALF],
+                        pos=[half, half, -FLOOR_VISUAL_HALF], rgba=list(FLOOR_RGBA), contype=0, conaffinity=0,
+                        castshadow=False)  # no shadow acne
     h = OUTER_WALL_HEIGHT / 2
     for i, (pos, size) in enumerate([
         ([half, -0.5, h], [half + 1, 0.5, h]), ([half, ARENA_SIZE + 0.5, h], [half + 1, 0.5, h]),
