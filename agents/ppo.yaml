@@ -51,6 +51,7 @@ train:
   log_every: 1            # iterations (rollout + update) per metrics.csv row
   checkpoint_every: 100000  # live steps between checkpoints (a killed run resumes from the last one)
   torch_threads: 0        # torch threads for the update; 0 = the cores this process may use (pin with taskset)
+  precision: auto         # fp32 | bf16 | auto: bf16 autocast of the CNN trunks where the CPU has AMX-BF16/AVX512-BF16, or on CUDA
 
 overrides:                # per-task changes, keyed by task, game or arena-file stem, applied over the above
   goal:

@@ -99,7 +99,7 @@ def _env_from_args(args) -> tuple[str, str] | None:
 
 
 def _config_from_args(args) -> tuple[dict, Path, bool]:
-    from sipp_pomdp.agent.config import config_diff, override_key, resolve_config
+    from sipp_pomdp.agent.config import config_diff, override_key, resolve_config, with_precision
 
     env = _env_from_args(args)
     if args.resume:
@@ -111,7 +111,7 @@ def _config_from_args(args) -> tuple[dict, Path, bool]:
             asked = resolve_config(args.agent or stored["agent"]["name"], kind, name,
                                    stored["seed"] if args.seed is None else args.seed,
                                    stored["total_steps"], args.num_envs or stored["num_envs"], args.set)
-            diff = config_diff(stored, asked)
+            diff = config_diff(with_precision(stored, args.device)[0], with_precision(asked, args.device)[0])
             if diff:
                 raise RunDirError(f"{run_dir} was trained with a different config, refusing to resume:\n  "
                                   + "\n  ".join(diff) + "\nstart a new run directory for a new config")
@@ -162,9 +162,11 @@ def _new_budget(stored: dict, steps: int, run_dir: Path) -> dict:
 
 
 def _same_but_budget(a: dict, b: dict) -> list[str]:
-    """config_diff, ignoring total_steps (which --resume --steps may change)."""
-    from sipp_pomdp.agent.config import config_diff
+    """config_diff, ignoring total_steps (which --resume --steps may change); a config from
+    before train.precision existed counts as fp32, the precision it trained in."""
+    from sipp_pomdp.agent.config import config_diff, with_precision
 
+    a, b = with_precision(a, "cpu")[0], with_precision(b, "cpu")[0]
     return config_diff({**a, "total_steps": None}, {**b, "total_steps": None})
 
 
@@ -341,10 +343,15 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     from sipp_pomdp.agent.environments import make_env_fns, training_seeds
     from sipp_pomdp.agent.ppo import PPO
 
+    from sipp_pomdp.agent.config import with_precision
+
     run_dir = Path(run_dir)
-    tcfg, ppo_cfg = config["train"], config["agent"]["ppo"]
     if device.startswith("cuda") and not torch.cuda.is_available():
         raise RunDirError(f"--device {device}: CUDA is not available here")
+    config, why = with_precision(config, device)  # a run records fp32 or bf16, never auto
+    tcfg, ppo_cfg = config["train"], config["agent"]["ppo"]
+    if progress:
+        print(f"sipp-pomdp train: {run_dir.name}: precision {tcfg['precision']} ({why})", file=sys.stderr)
 
     state = None
     restart_in_place = resume and not (run_dir / "checkpoints" / "latest.pt").exists()
@@ -374,7 +381,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
     ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
-              update_threads=tcfg["torch_threads"] or None, env_workers=env_workers)
+              update_threads=tcfg["torch_threads"] or None, env_workers=env_workers, precision=tcfg["precision"])
     if not resume:  # the envs and network built: only now write the new run directory
         _prepare_new_run_dir(run_dir, config)
     restarts, wall_time = 0, 0.0

@@ -46,6 +46,9 @@ def test_short_train_on_goal_writes_every_artifact(short_run):
                              "reward": "binary", "quality": "fast", "frame_stack": 4}
     assert config["agent"]["name"] == "sipp_replay" and config["agent"]["replay"]["enabled"] is True
     assert config["agent"]["ppo"]["n_steps"] == 64 and config["total_steps"] == 256 and config["num_envs"] == 2
+    from sipp_pomdp.agent.precision import resolve
+
+    assert config["train"]["precision"] == resolve("auto", "cpu")[0]  # recorded as decided, never "auto"
     rows = _rows(short_run)
     assert [int(r["live_steps"]) for r in rows] == [128, 256]
     assert set(BASE_COLUMNS) <= set(rows[0])

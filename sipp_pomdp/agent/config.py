@@ -193,6 +193,9 @@ def validate(config: dict) -> None:
         raise ConfigError(f"replay.buffer_size must be >= 1, got {replay['buffer_size']}")
     if not 0.0 < config["agent"]["rnd"]["update_proportion"] <= 1.0:
         raise ConfigError("rnd.update_proportion must be in (0, 1]")
+    precision = config["train"].get("precision", "fp32")
+    if precision not in ("auto", "fp32", "bf16"):
+        raise ConfigError(f"train.precision must be auto, fp32 or bf16, got {precision!r}")
     if config["seed"] < 0:
         raise ConfigError(f"seed must be >= 0, got {config['seed']}")
 
@@ -211,3 +214,15 @@ def config_diff(a: dict, b: dict, prefix: str = "") -> list[str]:
 
 def dump(config: dict) -> str:
     return yaml.safe_dump(config, sort_keys=False, default_flow_style=False)
+
+
+def with_precision(config: dict, device: str) -> tuple[dict, str]:
+    """The config with ``train.precision`` decided for ``device`` (``auto`` -> fp32 or bf16), and why.
+
+    A run records the precision it trains in, never ``auto``: the same run
+    directory then trains the same way on any machine. A config from before
+    ``train.precision`` existed trained in fp32 and keeps doing so."""
+    from sipp_pomdp.agent.precision import resolve
+
+    precision, why = resolve(config["train"].get("precision", "fp32"), device)
+    return {**config, "train": {**config["train"], "precision": precision}}, why

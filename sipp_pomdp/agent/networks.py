@@ -17,6 +17,8 @@ import numpy as np
 import torch
 from torch import nn
 
+from sipp_pomdp.agent.precision import autocast
+
 
 def layer_init(layer: nn.Module, std: float = math.sqrt(2), bias: float = 0.0) -> nn.Module:
     """Orthogonal weights, constant bias (the PPO implementation details of Huang et al.)."""
@@ -42,8 +44,9 @@ class ActorCritic(nn.Module):
     and (``intrinsic_value=True``) an intrinsic value for RND."""
 
     def __init__(self, obs_shape: tuple[int, ...], num_actions: int, intrinsic_value: bool = False,
-                 channels_last: bool = True):
+                 channels_last: bool = True, precision: str = "fp32"):
         super().__init__()
+        self.precision = precision  # fp32 | bf16: the trunk's autocast (sipp_pomdp.agent.precision)
         self.obs_shape = tuple(int(d) for d in obs_shape)
         self.num_actions = int(num_actions)
         self.rgb = len(self.obs_shape) == 4
@@ -80,8 +83,14 @@ class ActorCritic(nn.Module):
         return x.float().mul_(1.0 / 255.0)
 
     def forward(self, obs):
-        """-> (logits (B, A), value (B,), intrinsic value (B,) or None)."""
-        hidden = self.trunk(self.preprocess(obs))
+        """-> (logits (B, A), value (B,), intrinsic value (B,) or None), all float32.
+
+        Under bf16 only the trunk runs in bfloat16; the heads take its features
+        as float32, so logits (and so log-probabilities and PPO's ratios) keep
+        fp32 resolution."""
+        with autocast(self.precision, self.device):
+            hidden = self.trunk(self.preprocess(obs))
+        hidden = hidden.float()
         value_int = self.value_int(hidden).squeeze(-1) if self.value_int is not None else None
         return self.policy(hidden), self.value(hidden).squeeze(-1), value_int
 

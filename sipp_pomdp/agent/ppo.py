@@ -136,7 +136,8 @@ class PPO:
     ``agent`` section (keys ``ppo``, ``replay``, ``rnd``)."""
 
     def __init__(self, env_fns: list[Callable[[], gym.Env]], agent_config: dict, seed: int,
-                 device: str | torch.device = "cpu", update_threads: int | None = None, env_workers: int = 0):
+                 device: str | torch.device = "cpu", update_threads: int | None = None, env_workers: int = 0,
+                 precision: str = "fp32"):
         self.cfg = agent_config["ppo"]
         self.replay_cfg = agent_config["replay"]
         self.rnd_cfg = agent_config["rnd"]
@@ -152,8 +153,11 @@ class PPO:
         self.stack_size = self.obs_shape[0]
         num_actions = int(self.envs.single_action_space.n)
 
+        if precision not in ("fp32", "bf16"):
+            raise ValueError(f"precision must be 'fp32' or 'bf16' (resolve 'auto' first), got {precision!r}")
+        self.precision = precision  # the trunks' autocast in collection and update alike
         self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg["enabled"],
-                                 channels_last=self.device.type == "cpu").to(self.device)
+                                 channels_last=self.device.type == "cpu", precision=precision).to(self.device)
         params = list(self.model.parameters())
         self.rnd = self.reward_normalizer = None
         rnd_frame_shape = None
@@ -163,6 +167,7 @@ class PPO:
             self._last_frame = last_frame
             rnd_frame_shape = tuple(last_frame(np.zeros((1,) + self.obs_shape, np.uint8)).shape[1:])
             self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg["feature_dim"]).to(self.device)
+            self.rnd.precision = precision
             self.reward_normalizer = RewardNormalizer(self.num_envs, self.rnd_cfg["gamma_int"])
             params += list(self.rnd.predictor.parameters())
         self.params = params

@@ -31,6 +31,8 @@ import numpy as np
 import torch
 from torch import nn
 
+from sipp_pomdp.agent.precision import autocast
+
 FRAME_SIZE = 84
 OBS_CLIP = 5.0
 
@@ -110,6 +112,12 @@ class RND(nn.Module):
         self.register_buffer("obs_mean", torch.zeros(shape, dtype=torch.float64))
         self.register_buffer("obs_var", torch.ones(shape, dtype=torch.float64))
         self.register_buffer("obs_count", torch.tensor(1e-4, dtype=torch.float64))
+        self.precision = "fp32"  # fp32 | bf16: both CNNs' autocast (sipp_pomdp.agent.precision)
+
+    def _features(self, net: nn.Module, x: torch.Tensor) -> torch.Tensor:
+        """A network's output features as float32, its convolutions under ``precision``."""
+        with autocast(self.precision, x.device):
+            return net(x).float()
 
     def _as_frames(self, frames) -> torch.Tensor:
         frames = torch.as_tensor(frames, device=self.obs_mean.device)
@@ -144,7 +152,7 @@ class RND(nn.Module):
     def intrinsic_reward(self, frames: torch.Tensor) -> torch.Tensor:
         """Raw prediction error per sample, (B,): half the squared feature distance."""
         x = self.normalize(frames)
-        return (self.target(x) - self.predictor(x)).pow(2).sum(dim=1) / 2
+        return (self._features(self.target, x) - self._features(self.predictor, x)).pow(2).sum(dim=1) / 2
 
     def predictor_loss(self, frames: torch.Tensor, update_proportion: float) -> torch.Tensor:
         """Mean squared feature error over a random ``update_proportion`` of the samples.
@@ -161,8 +169,8 @@ class RND(nn.Module):
         chosen = torch.rand(frames.shape[0], device=frames.device) < update_proportion
         x = self.normalize(frames[chosen])
         with torch.no_grad():
-            target = self.target(x)
-        error = (self.predictor(x) - target).pow(2).mean(dim=1)
+            target = self._features(self.target, x)
+        error = (self._features(self.predictor, x) - target).pow(2).mean(dim=1)
         return error.sum() / max(x.shape[0], 1)
 
 

@@ -11,7 +11,8 @@ and one after another:
 - ``training``: the ``atari_rnd`` agent's rollout + GAE + PPO/RND update
   (``sipp_pomdp.agent.ppo.PPO``), live steps per second of wall time, after
   one untimed warm-up iteration; RND's random-action initialisation is not
-  part of it.
+  part of it. Once per ``--precisions`` entry (default fp32 and auto, i.e.
+  before and after bf16 autocast where the CPU has it).
 
 and the ratio training / vector env. Steps are agent steps (4 frames each).
 The machine is shared, so compare figures from one run only.
@@ -41,6 +42,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="override the preset's ppo.n_steps (rollout length per env)")
     parser.add_argument("--threads", type=int, default=0,
                         help="torch threads for the update; 0 = the trainer's default (the free cores)")
+    parser.add_argument("--precisions", nargs="+", choices=("auto", "fp32", "bf16"), default=["fp32", "auto"],
+                        help="train.precision of each training measurement (default: fp32 auto)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=None,
                         help="also write the results as CSV (.csv) or JSON (.json)")
@@ -92,7 +95,8 @@ def measure_single_envs(game: str, num_envs: int, seconds: float, seed: int) -> 
 
 
 def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed: int,
-                     n_steps: int | None = None, threads: int | None = None) -> tuple[float, int]:
+                     n_steps: int | None = None, threads: int | None = None,
+                     precision: str = "fp32") -> tuple[float, int]:
     """Live steps/s of the agent's collect + advantages + update, after one warm-up
     iteration -> (steps/s, torch threads the update used)."""
     from sipp_pomdp.agent.config import resolve_config
@@ -101,7 +105,8 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
 
     sets = [f"ppo.n_steps={n_steps}"] if n_steps else []
     config = resolve_config(agent, "atari", game, seed, num_envs=num_envs, sets=sets)
-    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed, update_threads=threads)
+    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed, update_threads=threads,
+              precision=precision)
     try:
         ppo.start(training_seeds(seed, num_envs), rnd_warm_up=False)
 
@@ -123,6 +128,7 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
 def run(args: argparse.Namespace) -> int:
     import torch
 
+    from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
     from sipp_pomdp.atari import rom_id
 
     if any(n < 1 for n in args.envs) or args.iterations < 1 or args.env_seconds <= 0:
@@ -134,21 +140,23 @@ def run(args: argparse.Namespace) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(f"bench atari: {args.game}, agent {args.agent}, torch {torch.__version__}, {os.cpu_count()} cores "
-          f"(load average {os.getloadavg()[0]:.1f}); agent steps/s (4 frames each)", flush=True)
+          f"(load average {os.getloadavg()[0]:.1f}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'}); "
+          "agent steps/s (4 frames each)", flush=True)
+    precisions = list(dict.fromkeys(resolve(p, "cpu")[0] for p in args.precisions))
     rows = []
     for n in args.envs:
         vector = measure_vector_env(args.game, n, args.env_seconds, args.seed)
         single = measure_single_envs(args.game, n, args.env_seconds, args.seed)
-        train, threads = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps,
-                                          args.threads or None)
-        row = {"game": args.game, "agent": args.agent, "num_envs": n, "update_threads": threads,
-               "vector_env_sps": round(vector, 1),
-               "single_envs_sps": round(single, 1), "train_sps": round(train, 1),
-               "train_over_vector_env": round(train / vector, 4)}
-        rows.append(row)
-        print(f"  {n:3d} envs: vector env {vector:8.0f}/s   single envs {single:8.0f}/s   "
-              f"training {train:7.1f}/s ({threads} update threads)   training / vector env = {train / vector:.3f}",
-              flush=True)
+        print(f"  {n:3d} envs: vector env {vector:8.0f}/s   single envs {single:8.0f}/s", flush=True)
+        for precision in precisions:
+            train, threads = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps,
+                                              args.threads or None, precision)
+            rows.append({"game": args.game, "agent": args.agent, "num_envs": n, "precision": precision,
+                         "update_threads": threads, "vector_env_sps": round(vector, 1),
+                         "single_envs_sps": round(single, 1), "train_sps": round(train, 1),
+                         "train_over_vector_env": round(train / vector, 4)})
+            print(f"       training in {precision}: {train:7.1f}/s ({threads} update threads)   "
+                  f"training / vector env = {train / vector:.3f}", flush=True)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         if args.out.suffix == ".json":

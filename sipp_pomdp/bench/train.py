@@ -5,7 +5,9 @@ epochs and minibatch size, in the same run. The machines are shared and noisy, s
 round-robin, one whole iteration (rollout + update) each per round, after
 one warm-up round: drift hits them alike; read the ratios.
 
-- ``ours``: this package's PPO (the ``ppo`` preset's loop: collect, GAE, update).
+- ``ours``: this package's PPO (the ``ppo`` preset's loop: collect, GAE, update), in
+  ``--precision`` (default ``auto``, as ``train``: bf16 where the CPU has AMX/AVX512-BF16).
+- ``ours-fp32``: the same in fp32, what bf16 gains.
 - ``ours+buffer``: REPLAY recording every live episode into a full buffer
   but never replaying (``replay.prob=0``): the bookkeeping REPLAY costs.
 - ``ours+replay``: REPLAY as trained (``replay.prob=0.3``): a replayed step
@@ -39,7 +41,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
     parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
     parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
-    parser.add_argument("--variants", nargs="*", default=["ours", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
+    parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
+                        help="our learner's train.precision (default auto, as train); SB3 runs fp32")
+    parser.add_argument("--variants", nargs="*",
+                        default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
                         help="which to run (default all)")
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
@@ -48,10 +53,10 @@ class Ours:
     """This package's PPO, one iteration at a time."""
 
     def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
-                 replay_prob: float | None, env_workers: int):
+                 replay_prob: float | None, env_workers: int, precision: str):
         import torch
 
-        from sipp_pomdp.agent.config import resolve_config
+        from sipp_pomdp.agent.config import resolve_config, with_precision
         from sipp_pomdp.agent.environments import make_env_fns, training_seeds
         from sipp_pomdp.agent.ppo import PPO
 
@@ -60,10 +65,11 @@ class Ours:
         if replay_prob is not None:
             preset = "sipp_replay"
             sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
-        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets)
+        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
+        config, _ = with_precision(config, "cpu")
         torch.manual_seed(0)
         self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, update_threads=threads,
-                       env_workers=env_workers)
+                       env_workers=env_workers, precision=config["train"]["precision"])
         self.ppo.start(training_seeds(0, num_envs))
 
     def iteration(self) -> tuple[float, float, float]:
@@ -131,15 +137,18 @@ def run(args: argparse.Namespace) -> int:
     import torch
 
     from sipp_pomdp.agent.ppo import auto_threads
+    from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
 
     threads = args.threads or auto_threads()
+    precision, why = resolve(args.precision, "cpu")
     cores = os.cpu_count() or 1
     workers = args.env_workers if args.env_workers is not None else (min(args.num_envs, cores) if cores > 1 else 0)
     torch.set_num_threads(threads)
     batch = args.n_steps * args.num_envs
     print(f"bench train: {args.task}, {args.num_envs} envs x {args.n_steps} steps = {batch} agent steps per "
           f"iteration, 4 epochs x 7 minibatches, {args.iterations} timed iterations each; torch {torch.__version__}, "
-          f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores)", flush=True)
+          f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores); ours in {precision} "
+          f"({why}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'})", flush=True)
     import warnings
 
     warnings.filterwarnings("ignore", message=".*mini-batch size.*")  # SB3: 1024 = 6 x 147 + 142, as ours
@@ -149,8 +158,9 @@ def run(args: argparse.Namespace) -> int:
             runners[variant] = SB3(args.task, args.num_envs, args.n_steps, args.max_steps,
                                    subproc=variant == "sb3-subproc")
         else:
-            prob = {"ours": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
-            runners[variant] = Ours(args.task, args.num_envs, args.n_steps, args.max_steps, threads, prob, workers)
+            prob = {"ours": None, "ours-fp32": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
+            runners[variant] = Ours(args.task, args.num_envs, args.n_steps, args.max_steps, threads, prob, workers,
+                                    "fp32" if variant == "ours-fp32" else precision)
     # round-robin, one iteration each, so that the machine's drift hits every variant alike;
     # round 0 warms up (and fills the REPLAY buffer) and is not counted
     timings = {v: [] for v in runners}
@@ -178,6 +188,9 @@ def run(args: argparse.Namespace) -> int:
     for base in ("sb3", "sb3-subproc"):
         if "ours" in results and base in results:
             print(f"ours / {base}: {results['ours']['agent_steps_per_s'] / results[base]['agent_steps_per_s']:.2f}x")
+    if "ours" in results and "ours-fp32" in results:
+        print(f"ours ({precision}) / ours-fp32: "
+              f"{results['ours']['agent_steps_per_s'] / results['ours-fp32']['agent_steps_per_s']:.2f}x")
     for variant in ("ours+buffer", "ours+replay"):
         if "ours" in results and variant in results:
             extra = results[variant]["seconds_per_iteration"] / results["ours"]["seconds_per_iteration"] - 1
@@ -187,6 +200,6 @@ def run(args: argparse.Namespace) -> int:
 
         from sipp_pomdp.agent.checkpoint import atomic_write_text
 
-        atomic_write_text(Path(args.json), json.dumps({"threads": threads, "env_workers": workers,
+        atomic_write_text(Path(args.json), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
                                                        "results": results}, indent=2) + "\n")
     return 0

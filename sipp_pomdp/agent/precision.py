@@ -1,0 +1,54 @@
+"""`train.precision`: fp32, or bf16 autocast for the CNN trunks where the hardware has it.
+
+Under ``bf16`` the convolutions and the trunk's linear layer run in bfloat16
+(torch autocast); parameters, optimiser state, the heads (logits and values)
+and every loss stay float32, so log-probabilities and ratios keep fp32
+resolution. ``auto`` picks bf16 where it pays: a CPU with AMX-BF16 or
+AVX512-BF16 (one Adam step of the arena CNN 2.2x faster, DESIGN.md), or CUDA;
+fp32 elsewhere (on AVX2-only CPUs bf16 gains about 10% and costs precision).
+"""
+
+from __future__ import annotations
+
+import contextlib
+from functools import lru_cache
+
+import torch
+
+PRECISIONS = ("auto", "fp32", "bf16")
+BF16_CPU_FLAGS = ("amx_bf16", "avx512_bf16")
+
+
+@lru_cache(maxsize=1)
+def cpu_bf16_flags() -> tuple[str, ...]:
+    """The CPU's bf16 matrix flags from /proc/cpuinfo (empty where unknown or absent)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("flags"):
+                    flags = set(line.split(":", 1)[1].split())
+                    return tuple(flag for flag in BF16_CPU_FLAGS if flag in flags)
+    except OSError:
+        pass
+    return ()
+
+
+def resolve(precision: str, device: str | torch.device) -> tuple[str, str]:
+    """-> (fp32 | bf16, why) for a requested ``precision`` on ``device``."""
+    if precision not in PRECISIONS:
+        raise ValueError(f"train.precision must be one of {', '.join(PRECISIONS)}, got {precision!r}")
+    if precision != "auto":
+        return precision, "as configured"
+    if torch.device(device).type == "cuda":
+        return "bf16", "auto: CUDA"
+    flags = cpu_bf16_flags()
+    if flags:
+        return "bf16", f"auto: the CPU has {', '.join(flags)}"
+    return "fp32", "auto: the CPU has neither AMX-BF16 nor AVX512-BF16"
+
+
+def autocast(precision: str, device: str | torch.device):
+    """The autocast context for the trunks: bf16 under ``bf16``, a no-op under ``fp32``."""
+    if precision == "bf16":
+        return torch.autocast(torch.device(device).type, dtype=torch.bfloat16)
+    return contextlib.nullcontext()

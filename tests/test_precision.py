@@ -1,0 +1,62 @@
+"""train.precision: what `auto` picks, and that one PPO update in bf16 matches fp32."""
+
+import copy
+
+import pytest
+import torch
+
+from sipp_pomdp.agent import precision
+from sipp_pomdp.agent.config import ConfigError, resolve_config, with_precision
+from sipp_pomdp.agent.ppo import PPO
+from toy_env import make_stacked
+
+
+def test_auto_picks_bf16_only_where_the_hardware_has_it(monkeypatch):
+    monkeypatch.setattr(precision, "cpu_bf16_flags", lambda: ("amx_bf16",))
+    assert precision.resolve("auto", "cpu")[0] == "bf16"
+    monkeypatch.setattr(precision, "cpu_bf16_flags", lambda: ())
+    assert precision.resolve("auto", "cpu")[0] == "fp32"
+    assert precision.resolve("auto", "cuda")[0] == "bf16"
+    assert precision.resolve("bf16", "cpu") == ("bf16", "as configured")
+    with pytest.raises(ValueError, match="train.precision"):
+        precision.resolve("fp16", "cpu")
+
+
+def test_a_run_records_a_concrete_precision_and_old_configs_stay_fp32():
+    config = resolve_config("ppo", "arena", "goal", 0)
+    assert config["train"]["precision"] == "auto"
+    resolved, why = with_precision(config, "cpu")
+    assert resolved["train"]["precision"] in ("fp32", "bf16") and why.startswith("auto")
+    legacy = copy.deepcopy(config)
+    del legacy["train"]["precision"]  # a config.yaml written before train.precision existed
+    assert with_precision(legacy, "cpu")[0]["train"]["precision"] == "fp32"
+    with pytest.raises(ConfigError, match="train.precision"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["train.precision=half"])
+
+
+def test_one_update_in_bf16_gives_the_losses_of_fp32():
+    """From the same weights, optimiser state, rollout and minibatch order, bf16 autocast of the
+    trunk changes the losses by little: the heads and the losses stay fp32, and bf16 keeps 8 bits
+    of mantissa, so relative errors of about 1% on the features are expected. Tolerances: 2e-2
+    relative (loss terms), 1e-2 absolute on the entropy (about 2.2 for 9 near-uniform actions)."""
+    torch.manual_seed(0)
+    cfg = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.n_steps=32", "ppo.epochs=1", "ppo.minibatches=2"])
+    ppo = PPO([lambda: make_stacked(goal=3, max_steps=10)] * 2, cfg["agent"], seed=0)
+    ppo.start([0, 1])
+    ppo.collect()
+    ppo.compute_advantages()
+    start = copy.deepcopy(ppo.state_dict())
+    results, steps = {}, {}
+    for mode in ("fp32", "bf16"):
+        ppo.load_state_dict(copy.deepcopy(start))  # also restores torch's RNG: the same minibatches
+        ppo.model.precision = mode
+        results[mode] = ppo.update()
+        steps[mode] = torch.cat([(w - start["model"][k]).flatten() for k, w in ppo.model.state_dict().items()])
+    fp32, bf16 = results["fp32"], results["bf16"]
+    for key in ("loss", "policy_loss", "value_loss"):
+        assert bf16[key] == pytest.approx(fp32[key], rel=2e-2, abs=1e-4), key
+    assert bf16["entropy"] == pytest.approx(fp32["entropy"], abs=1e-2)
+    # and the two updates move the weights the same way
+    cosine = torch.nn.functional.cosine_similarity(steps["fp32"], steps["bf16"], dim=0).item()
+    print(f"cosine of the fp32 and bf16 weight updates: {cosine:.3f}")
+    assert cosine > 0.9
