@@ -22,6 +22,7 @@ INSTALL_HINT = (
 )
 
 _backend: str | None = None
+_renderer: str | None = None
 
 
 class GLBackendError(RuntimeError):
@@ -75,3 +76,17 @@ def create_context(width: int, height: int):
 
 def backend_in_use() -> str | None:
     return _backend
+
+
+def renderer_in_use() -> str | None:
+    """What draws the frames, as GL names it: 'llvmpipe (LLVM ...)' on a CPU, the GPU's name
+    on NVIDIA EGL (None before the first context). Read once, with a context current."""
+    global _renderer
+    if _renderer is None and _backend is not None:
+        try:
+            from OpenGL import GL
+
+            _renderer = GL.glGetString(GL.GL_RENDERER).decode(errors="replace")
+        except Exception as exc:  # noqa: BLE001 - reporting only; never fail a run over it
+            _renderer = f"unknown ({type(exc).__name__})"
+    return _renderer

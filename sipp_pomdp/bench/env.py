@@ -192,7 +192,7 @@ def run(args) -> int:
     import numpy as np
 
     from sipp_pomdp.arena.env import ArenaEnv
-    from sipp_pomdp.arena.gl import backend_in_use
+    from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
     from sipp_pomdp.envs import TASKS, resolve_arena
 
     tasks = args.tasks or list(TASKS)
@@ -214,12 +214,13 @@ def run(args) -> int:
             start_state = (env.data.qpos.copy(), env.data.qvel.copy())
             env_best = max(env_best, _env_rate(env, actions))
             raw_best = max(raw_best, _raw_rate(env, actions, start_state))
+        renderer = renderer_in_use()  # with the env's context current
         ratio = env_best / raw_best
         rows.append({"measure": "single", "task": task, "envs": 1, "steps_per_s": round(env_best, 1),
                      "raw_mujoco_per_s": round(raw_best, 1), "ratio": round(ratio, 3)})
         print(f"{task:<22} {env_best:>12.0f} {raw_best:>11.0f} {ratio:>6.2f}")
         env.close()
-    print(f"(GL backend: {backend_in_use()})")
+    print(f"(GL backend: {backend_in_use()}, renderer: {renderer})")
 
     if args.processes or args.vector:
         task = tasks[0]

@@ -30,6 +30,7 @@ import argparse
 import functools
 import json
 import os
+import sys
 import time
 
 
@@ -41,6 +42,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
     parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
     parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
+    parser.add_argument("--device", default="cpu", help="torch device of both learners, e.g. cuda (default cpu)")
     parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
                         help="our learner's train.precision (default auto, as train); SB3 runs fp32")
     parser.add_argument("--variants", nargs="*",
@@ -53,7 +55,7 @@ class Ours:
     """This package's PPO, one iteration at a time."""
 
     def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
-                 replay_prob: float | None, env_workers: int, precision: str):
+                 replay_prob: float | None, env_workers: int, precision: str, device: str):
         import torch
 
         from sipp_pomdp.agent.config import resolve_config, with_precision
@@ -66,9 +68,9 @@ class Ours:
             preset = "sipp_replay"
             sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
         config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
-        config, _ = with_precision(config, "cpu")
+        config, _ = with_precision(config, device)
         torch.manual_seed(0)
-        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, update_threads=threads,
+        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
                        env_workers=env_workers, precision=config["train"]["precision"])
         self.ppo.start(training_seeds(0, num_envs))
 
@@ -88,7 +90,7 @@ class Ours:
 class SB3:
     """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
 
-    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool):
+    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool, device: str):
         import torch
         from stable_baselines3 import PPO as SB3PPO
         from stable_baselines3.common.callbacks import BaseCallback
@@ -119,7 +121,7 @@ class SB3:
                             n_epochs=ppo_cfg["epochs"], learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"],
                             gae_lambda=ppo_cfg["gae_lambda"], clip_range=ppo_cfg["clip"],
                             clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
-                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device="cpu",
+                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device=device,
                             seed=0, verbose=0)
         self.first = True
 
@@ -140,12 +142,16 @@ def run(args: argparse.Namespace) -> int:
     from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
 
     threads = args.threads or auto_threads()
-    precision, why = resolve(args.precision, "cpu")
+    if args.device.startswith("cuda") and not torch.cuda.is_available():
+        print(f"bench train: error: --device {args.device}: CUDA is not available here", file=sys.stderr)
+        return 2
+    precision, why = resolve(args.precision, args.device)
     cores = os.cpu_count() or 1
     workers = args.env_workers if args.env_workers is not None else (min(args.num_envs, cores) if cores > 1 else 0)
     torch.set_num_threads(threads)
     batch = args.n_steps * args.num_envs
-    print(f"bench train: {args.task}, {args.num_envs} envs x {args.n_steps} steps = {batch} agent steps per "
+    device_name = torch.cuda.get_device_name(torch.device(args.device)) if args.device.startswith("cuda") else "CPU"
+    print(f"bench train: device {args.device} ({device_name}), {args.task}, {args.num_envs} envs x {args.n_steps} steps = {batch} agent steps per "
           f"iteration, 4 epochs x 7 minibatches, {args.iterations} timed iterations each; torch {torch.__version__}, "
           f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores); ours in {precision} "
           f"({why}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'})", flush=True)
@@ -156,11 +162,11 @@ def run(args: argparse.Namespace) -> int:
     for variant in args.variants:
         if variant.startswith("sb3"):
             runners[variant] = SB3(args.task, args.num_envs, args.n_steps, args.max_steps,
-                                   subproc=variant == "sb3-subproc")
+                                   subproc=variant == "sb3-subproc", device=args.device)
         else:
             prob = {"ours": None, "ours-fp32": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
             runners[variant] = Ours(args.task, args.num_envs, args.n_steps, args.max_steps, threads, prob, workers,
-                                    "fp32" if variant == "ours-fp32" else precision)
+                                    "fp32" if variant == "ours-fp32" else precision, args.device)
     # round-robin, one iteration each, so that the machine's drift hits every variant alike;
     # round 0 warms up (and fills the REPLAY buffer) and is not counted
     timings = {v: [] for v in runners}
