@@ -241,22 +241,27 @@ def _write_protocol_if_missing(run_dir: Path, config: dict, live_steps: int) -> 
 
 def _truncate_metrics(path: Path, columns: list[str], live_steps: int) -> None:
     """Keep the complete rows up to the checkpoint's live step; drop the rest
-    (rows written after the checkpoint, or one cut short by a kill)."""
+    (rows written after the checkpoint, or one cut short by a kill).
+
+    A file written by an older version, whose columns are a subset of today's,
+    is carried over column by column (the new columns empty in its old rows),
+    so an old run resumes; any other header is refused."""
     from sipp_pomdp.agent.checkpoint import atomic_write_text
 
     rows = []
     if path.exists():
         with open(path, newline="") as f:
             reader = csv.reader(f)
-            header = next(reader, None)
-            if header is not None and header != columns:
+            header = next(reader, None) or columns
+            if not set(header) <= set(columns) or header[0] != columns[0]:
                 raise RunDirError(f"{path} has columns {header}, expected {columns}")
             for row in reader:
-                if len(row) != len(columns):
+                if len(row) != len(header):
                     continue
                 try:
                     if int(row[0]) <= live_steps:
-                        rows.append(row)
+                        by_name = dict(zip(header, row))
+                        rows.append([by_name.get(c, "") for c in columns])
                 except ValueError:
                     continue
     lines = [",".join(columns)] + [",".join(r) for r in rows]

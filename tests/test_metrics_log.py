@@ -1,0 +1,33 @@
+"""metrics.csv across versions: a run whose metrics.csv predates a column still resumes."""
+
+import csv
+
+import pytest
+
+from sipp_pomdp.train import BASE_COLUMNS, RunDirError, _truncate_metrics
+
+
+def test_an_older_metrics_file_gains_the_new_columns_and_keeps_its_rows(tmp_path):
+    path = tmp_path / "metrics.csv"
+    old = [c for c in BASE_COLUMNS if c not in ("replay_fraction", "wall_time")]  # as if written before them
+    rows = [{c: str(i * 10 + k) for k, c in enumerate(old)} for i in range(3)]
+    rows[0]["live_steps"], rows[1]["live_steps"], rows[2]["live_steps"] = "100", "200", "300"
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=old)
+        writer.writeheader()
+        writer.writerows(rows)
+        f.write("400,1,2\n")  # a row cut short by a kill
+    _truncate_metrics(path, BASE_COLUMNS, live_steps=200)  # the checkpoint was at 200
+    with open(path, newline="") as f:
+        kept = list(csv.DictReader(f))
+    assert list(kept[0]) == BASE_COLUMNS
+    assert [r["live_steps"] for r in kept] == ["100", "200"]
+    assert all(r[c] == rows[i][c] for i, r in enumerate(kept) for c in old)
+    assert all(r["replay_fraction"] == "" and r["wall_time"] == "" for r in kept)
+
+
+def test_a_metrics_file_of_another_kind_is_refused(tmp_path):
+    path = tmp_path / "metrics.csv"
+    path.write_text("step,reward\n1,0\n")
+    with pytest.raises(RunDirError, match="has columns"):
+        _truncate_metrics(path, BASE_COLUMNS, live_steps=0)
