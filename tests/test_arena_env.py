@@ -14,13 +14,15 @@ from sipp_pomdp.envs import TASKS, make_env, make_vector_env
 from sipp_pomdp.registration import ARENA_ID
 
 FORWARD = 3
-GREEN = np.array([25, 217, 25])
 
 
 def goal_mask(frame):
-    """Pixels of the good goal's green (lit or shaded), and nothing else in the arenas."""
+    """Pixels of the good goal's pastel green (189, 225, 139), and nothing else in the arenas.
+
+    Sand and fences have red >= green, the sky and the light-blue walls blue > green.
+    """
     f = frame.astype(int)
-    return (f[..., 1] > 90) & (f[..., 1] > 1.6 * f[..., 0]) & (f[..., 1] > 1.6 * f[..., 2])
+    return (f[..., 1] > 100) & (f[..., 1] > 1.1 * f[..., 0]) & (f[..., 1] > 1.3 * f[..., 2])
 
 
 def arena(text_items, **arena_fields):

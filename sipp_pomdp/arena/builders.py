@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 
 from sipp_pomdp.arena.layout import Placed, goal_diameter
+from sipp_pomdp.arena.look import BLOCK_RGBA, GOAL_RGBA, UNLIT_MATERIAL, ZONE_RGBA
 
 BOX = mujoco.mjtGeom.mjGEOM_BOX
 SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
@@ -35,16 +36,6 @@ TUNNEL_OPEN_FLOOR_DEG = 30.0  # segments within this angle of the bottom are lef
 DENSITY = {"LightBlock": 0.3, "HeavyBlock": 2.0, "UBlock": 0.3, "LBlock": 0.3, "JBlock": 0.3, "HollowBox": 0.3}
 BLOCK_FRICTION = [0.4, 0.005, 0.0001]
 
-GOAL_RGBA = {
-    "GoodGoal": (0.1, 0.85, 0.1, 1.0),
-    "GoodGoalBounce": (0.1, 0.85, 0.1, 1.0),
-    "GoodGoalMulti": (0.95, 0.75, 0.05, 1.0),
-    "GoodGoalMultiBounce": (0.95, 0.75, 0.05, 1.0),
-    "BadGoal": (0.9, 0.1, 0.1, 1.0),
-    "BadGoalBounce": (0.9, 0.1, 0.1, 1.0),
-}
-ZONE_RGBA = {"DeathZone": (0.85, 0.05, 0.05, 1.0), "HotZone": (1.0, 0.55, 0.1, 1.0)}
-BLOCK_RGBA = {"LightBlock": (0.72, 0.55, 0.35, 1.0), "HeavyBlock": (0.45, 0.33, 0.2, 1.0)}
 BOUNCE_SPEED = 4.0  # units per second, along the goal's facing direction
 
 
@@ -212,7 +203,7 @@ def build_goal(world, spec, obj: Placed, name: str):
     if bounce:
         body.add_freejoint(name=f"{name}_free")
     body.add_geom(
-        type=SPHERE, size=[r, 0, 0], rgba=list(GOAL_RGBA[obj.type]),
+        type=SPHERE, size=[r, 0, 0], rgba=list(GOAL_RGBA[obj.type]), material=UNLIT_MATERIAL, castshadow=False,
         **({"condim": 1, "priority": 2, "solref": [-20000.0, -0.0], "density": 0.5} if bounce else {}),
     )
     return body

@@ -138,7 +138,8 @@ class ArenaEnv(gymnasium.Env):
         if self._renderer is None:
             from sipp_pomdp.arena.renderer import ArenaRenderer
 
-            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight)
+            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight,
+                                           fast_textures=self.quality == "fast")
         self._renderer.set_model(model)
 
         self._arena = arena

@@ -28,9 +28,28 @@ def _render_assets_key(model: mujoco.MjModel) -> str:
     return h.hexdigest()
 
 
+def _sample_textures_nearest(mjr: mujoco.MjrContext) -> None:
+    """Sample 2D textures from the nearest mipmap level's nearest texel.
+
+    MuJoCo uploads them trilinear (GL_LINEAR_MIPMAP_LINEAR), which on llvmpipe makes the
+    sand floor cost 9-26% of an 84x84 eye frame; nearest-of-nearest-mipmap costs 3-5% and,
+    being mipmapped, does not sparkle in the distance (tools/profile_floor_texture.py).
+    """
+    from OpenGL import GL  # PyOpenGL: already loaded by MuJoCo's EGL/OSMesa contexts
+
+    for i in range(mjr.ntexture):
+        if mjr.textureType[i] == mujoco.mjtTexture.mjTEXTURE_2D:
+            GL.glBindTexture(GL.GL_TEXTURE_2D, int(mjr.texture[i]))
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST_MIPMAP_NEAREST)
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+
+
 class ArenaRenderer:
-    def __init__(self, max_width: int, max_height: int):
+    def __init__(self, max_width: int, max_height: int, fast_textures: bool = True):
+        """``fast_textures``: nearest-texel sampling (training); False keeps MuJoCo's trilinear (videos)."""
         self.gl_context, self.backend = gl.create_context(max_width, max_height)
+        self.fast_textures = fast_textures
         self._mjr: mujoco.MjrContext | None = None
         self._assets_key: str | None = None
         self._scene: mujoco.MjvScene | None = None
@@ -55,6 +74,8 @@ class ArenaRenderer:
                 self._mjr.free()
             self._mjr = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100)
             mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._mjr)
+            if self.fast_textures:
+                _sample_textures_nearest(self._mjr)
             self._assets_key = key
             self.contexts_built += 1
         if self._scene is None or self._model is None or model.ngeom > self._model.ngeom:

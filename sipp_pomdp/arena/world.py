@@ -17,6 +17,7 @@ import numpy as np
 from sipp_pomdp.arena.builders import BUILDERS, bounce_velocity, mujoco_pos
 from sipp_pomdp.arena.catalogue import CATALOGUE
 from sipp_pomdp.arena.layout import ARENA_SIZE, Placed, goal_diameter
+from sipp_pomdp.arena import look
 
 TIMESTEP = 0.005  # physics seconds per mj_step
 FRAME_SUBSTEPS = 4  # mj_step calls per frame: one frame is 0.02 s (Unity's fixed update)
@@ -31,8 +32,6 @@ EYE_HEIGHT = 0.2  # camera above the ball's centre
 EYE_FORWARD = 0.25
 FOVY = 60.0
 OUTER_WALL_HEIGHT = 10.0
-FLOOR_RGBA = (0.62, 0.58, 0.52, 1.0)
-OUTER_WALL_RGBA = (0.55, 0.6, 0.68, 1.0)
 MAX_RENDER_SIZE = 1024  # largest offscreen image (overhead views for videos)
 
 AGENT_GEOM_GROUP = 3  # the eye camera does not draw the agent's own ball (its eye is inside it)
@@ -99,26 +98,43 @@ def _add_actuators(spec):
             act.forcerange = [-force, force]
 
 
-def _add_arena_shell(spec, world_body):
+def _add_materials(spec, floor_texture: bool):
+    """The materials the shell and the builders refer to by name."""
+    spec.add_material(name=look.UNLIT_MATERIAL, emission=look.UNLIT_EMISSION, specular=0.0, shininess=0.0)
+    spec.add_material(name=look.OUTER_WALL_MATERIAL, emission=look.OUTER_WALL_EMISSION, specular=0.0)
+    if floor_texture:
+        tex = look.sand_texture()
+        texture = spec.add_texture(name=look.FLOOR_TEXTURE, type=mujoco.mjtTexture.mjTEXTURE_2D,
+                                   width=tex.shape[1], height=tex.shape[0], nchannel=3)
+        texture.data = tex.tobytes()
+        mat = spec.add_material(name=look.FLOOR_MATERIAL, specular=0.0, texuniform=True,
+                                texrepeat=[1 / look.FLOOR_TILE, 1 / look.FLOOR_TILE])
+        mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = look.FLOOR_TEXTURE
+
+
+def _add_arena_shell(spec, world_body, floor_texture: bool = True):
     half = ARENA_SIZE / 2
+    _add_materials(spec, floor_texture)
     # The floor collides as a plane but is drawn as a thin box: on Mesa's llvmpipe MuJoCo's
     # drawing of a plane geom costs ~90% of an 84x84 frame (3.6 of 4.0 ms, whatever the
     # resolution), a box of the same extent almost nothing, and they look the same.
     world_body.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[half + 1, half + 1, 0.1],
-                        pos=[half, half, 0], rgba=list(FLOOR_RGBA), group=HIDDEN_GEOM_GROUP,
+                        pos=[half, half, 0], group=HIDDEN_GEOM_GROUP,
                         friction=[FLOOR_FRICTION, 0.005, 0.0001], castshadow=False)
     world_body.add_geom(name="floor_visual", type=mujoco.mjtGeom.mjGEOM_BOX, size=[half + 1, half + 1, FLOOR_VISUAL_HALF],
-                        pos=[half, half, -FLOOR_VISUAL_HALF], rgba=list(FLOOR_RGBA), contype=0, conaffinity=0,
-                        castshadow=False)  # no shadow acne
+                        pos=[half, half, -FLOOR_VISUAL_HALF], contype=0, conaffinity=0,
+                        castshadow=False,  # no shadow acne
+                        **({"material": look.FLOOR_MATERIAL} if floor_texture else {"rgba": [*look.FLOOR_RGB, 1.0]}))
     h = OUTER_WALL_HEIGHT / 2
     for i, (pos, size) in enumerate([
         ([half, -0.5, h], [half + 1, 0.5, h]), ([half, ARENA_SIZE + 0.5, h], [half + 1, 0.5, h]),
         ([-0.5, half, h], [0.5, half, h]), ([ARENA_SIZE + 0.5, half, h], [0.5, half, h]),
     ]):
         world_body.add_geom(name=f"outer_wall_{i}", type=mujoco.mjtGeom.mjGEOM_BOX, size=size, pos=pos,
-                            rgba=list(OUTER_WALL_RGBA))
-    world_body.add_light(name="sun", pos=[half, half, 40], dir=[0.2, 0.3, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
-                         castshadow=False, diffuse=[0.45, 0.45, 0.45], ambient=[0.0, 0.0, 0.0])
+                            rgba=list(look.OUTER_WALL_RGBA), material=look.OUTER_WALL_MATERIAL)
+    world_body.add_light(name="sun", pos=[half, half, 40], dir=list(look.SUN_DIR),
+                         type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
+                         diffuse=[look.SUN_DIFFUSE] * 3, ambient=[0.0, 0.0, 0.0])
     cam = world_body.add_camera(name="overhead", pos=[half, half, 60], quat=[1, 0, 0, 0], fovy=ARENA_SIZE + 1)
     cam.proj = mujoco.mjtProjection.mjPROJ_ORTHOGRAPHIC
     spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
@@ -132,8 +148,8 @@ def _configure(spec, quality: str):
     vis.global_.offwidth = MAX_RENDER_SIZE
     vis.global_.offheight = MAX_RENDER_SIZE
     vis.map.znear = 0.003  # times the model extent: ~0.1 units, inside the agent's ball
-    vis.headlight.ambient = [0.35, 0.35, 0.35]
-    vis.headlight.diffuse = [0.3, 0.3, 0.3]
+    vis.headlight.ambient = [look.HEADLIGHT_AMBIENT] * 3
+    vis.headlight.diffuse = [look.HEADLIGHT_DIFFUSE] * 3
     vis.headlight.specular = [0.0, 0.0, 0.0]
     if quality == "fast":
         vis.quality.shadowsize = 0
@@ -146,12 +162,12 @@ def _configure(spec, quality: str):
     spec.stat.center = [ARENA_SIZE / 2, ARENA_SIZE / 2, 0]
 
 
-def build_world(agent: Placed, objects: list[Placed], quality: str = "fast") -> World:
+def build_world(agent: Placed, objects: list[Placed], quality: str = "fast", floor_texture: bool = True) -> World:
     spec = mujoco.MjSpec()
     spec.modelname = "arena"
     _configure(spec, quality)
     wb = spec.worldbody
-    _add_arena_shell(spec, wb)
+    _add_arena_shell(spec, wb, floor_texture)
     if quality == "high":
         spec.lights[0].castshadow = True
     _add_agent(wb, agent)
