@@ -238,18 +238,69 @@ def test_hot_zone_costs_a_little_each_step_inside():
     assert r_in < -1.0 / 100  # the step cost and the zone's
 
 
-@pytest.mark.parametrize("task", ["goal", "goal_tunnel"])
-def test_fast_and_high_quality_both_show_the_goal(task):
-    """The rendering fast path must never hide what the task needs."""
+def fence_mask(frame):
+    """Pixels of the near-white outer fences (lit: grey-white, no tint)."""
+    f = frame.astype(int)
+    return (f.min(-1) > 130) & (f.max(-1) - f.min(-1) < 20)
+
+
+def face_the_goal(env) -> bool:
+    """Put the agent where its eye sees the first good goal's centre unblocked; False if nowhere.
+
+    Tries 16 headings around the goal at 4-12 units, on the floor, without overlapping
+    anything: independent of the task file's layout, the dynamics and the camera.
+    """
+    import math
+
+    import mujoco
+
+    m, d, w = env.world.model, env.data, env.world
+    goal = next(g for g in w.goals if g.reward > 0)
+    goal_geom = int(m.body_geomadr[goal.body])
+    centre = d.xpos[goal.body].copy()
+    start = m.body_pos[w.agent_body]
+    groups = np.ones(6, dtype=np.uint8)
+    groups[3] = 0  # not the agent's own ball
+    for dist in (4.0, 6.0, 8.0, 10.0, 12.0):
+        for k in range(16):
+            a = 2 * math.pi * k / 16
+            x, y = centre[0] + dist * math.cos(a), centre[1] + dist * math.sin(a)
+            if not (1 < x < 39 and 1 < y < 39):
+                continue
+            d.qpos[w.agent_qpos[:3]] = [x - start[0], y - start[1], 0.0]
+            d.qpos[w.agent_qpos[3]] = math.atan2(centre[1] - y, centre[0] - x)
+            d.qvel[:] = 0
+            mujoco.mj_forward(m, d)
+            agent_geoms = {g for g in range(m.ngeom) if m.geom_bodyid[g] == w.agent_body}
+            if any(d.contact[c].dist < -0.01 and {d.contact[c].geom1, d.contact[c].geom2} & agent_geoms
+                   and m.geom_type[d.contact[c].geom1] != mujoco.mjtGeom.mjGEOM_PLANE
+                   and m.geom_type[d.contact[c].geom2] != mujoco.mjtGeom.mjGEOM_PLANE for c in range(d.ncon)):
+                continue
+            eye = d.cam_xpos[w.eye_camera].copy()
+            hit = np.array([-1], dtype=np.int32)
+            mujoco.mj_ray(m, d, eye, centre - eye, groups, 1, -1, hit)
+            if hit[0] == goal_geom:
+                return True
+    return False
+
+
+@pytest.mark.parametrize("task", list(TASKS))
+def test_fast_and_high_quality_both_show_the_goal_and_the_walls(task):
+    """The rendering fast path must never hide what the task needs.
+
+    At reset the fences frame the scene; from a spot with a clear line of sight the goal
+    shows in its own pastel green, in both qualities.
+    """
     frames = {}
     for quality in ("fast", "high"):
         env = ArenaEnv(sipp_pomdp.envs.resolve_arena(task), quality=quality)
-        # arena 0 of each task starts with the goal in view (through the tunnel's wall for goal_tunnel)
         obs, _ = env.reset(seed=0, options={"arena_index": 0})
-        frames[quality] = obs
+        assert fence_mask(obs).mean() > 0.03, f"fences not visible at reset with quality={quality}"
+        assert face_the_goal(env), "no spot found that sees the goal"
+        frames[quality] = env.render_first_person(84)
         env.close()
     for quality, frame in frames.items():
-        assert goal_mask(frame).sum() >= 2, f"goal not visible with quality={quality}"
+        assert goal_mask(frame).sum() >= 4, f"goal not visible with quality={quality}"
     assert not np.array_equal(frames["fast"], frames["high"])  # the settings do differ
 
 
