@@ -2,8 +2,10 @@
 
 Two envs of each task, one whose floor is textured and one whose floor is a flat colour,
 render the same 84x84 eye frame in alternating blocks, so that load on a shared machine
-falls on both alike. Prints the median ratio textured / flat per task; issue 13 keeps the
-texture only while it costs under 10% of a frame. Run from the repository root:
+falls on both alike, and each block is timed in this process's CPU time (llvmpipe renders
+in the calling thread with ``LP_NUM_THREADS=0``, the default here), so that waiting for a
+busy core does not count. Prints the median ratio textured / flat per task; issue 13 keeps
+the texture only while it costs under 10% of a frame. Run from the repository root:
 
     MUJOCO_GL=egl python tools/profile_floor_texture.py [--blocks 20] [--frames 50] [task ...]
 """
@@ -32,10 +34,10 @@ def make(task: str, floor_texture: bool, quality: str) -> arena_env.ArenaEnv:
 
 def block_ms(env, frames: int) -> float:
     r = env._renderer
-    t = time.perf_counter()
+    t = time.process_time()
     for _ in range(frames):
         r.render(env.data, env.world.eye_camera, 84, 84, eye=True)
-    return (time.perf_counter() - t) / frames * 1e3
+    return (time.process_time() - t) / frames * 1e3
 
 
 def main() -> None:
@@ -58,7 +60,7 @@ def main() -> None:
             ratios.append(got[True] / got[False])
         print(f"{task:22s} textured/flat {statistics.median(ratios):.3f} "
               f"(quartiles {statistics.quantiles(ratios, n=4)[0]:.3f}-{statistics.quantiles(ratios, n=4)[2]:.3f}); "
-              f"median ms textured {statistics.median(ms[True]):.2f}, flat {statistics.median(ms[False]):.2f}")
+              f"median CPU ms textured {statistics.median(ms[True]):.2f}, flat {statistics.median(ms[False]):.2f}")
         for env in envs.values():
             env.close()
 

@@ -66,6 +66,7 @@ OUTER_WALL_EMISSION = 0.3
 
 # ------------------------------------------------------------------------------- the floor
 # A sand-coloured floor with grain and blotches, so that moving over it shows in the frames.
+FLOOR_TEXTURED = True  # False draws the floor flat FLOOR_RGB (regenerate the reference frames then)
 FLOOR_MATERIAL = "sand"
 FLOOR_TEXTURE = "sand"
 FLOOR_RGB = (0.78, 0.70, 0.54)  # the sand's mean colour, before lighting

@@ -112,7 +112,7 @@ def _add_materials(spec, floor_texture: bool):
         mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = look.FLOOR_TEXTURE
 
 
-def _add_arena_shell(spec, world_body, floor_texture: bool = True):
+def _add_arena_shell(spec, world_body, floor_texture: bool):
     half = ARENA_SIZE / 2
     _add_materials(spec, floor_texture)
     # The floor collides as a plane but is drawn as a thin box: on Mesa's llvmpipe MuJoCo's
@@ -162,12 +162,14 @@ def _configure(spec, quality: str):
     spec.stat.center = [ARENA_SIZE / 2, ARENA_SIZE / 2, 0]
 
 
-def build_world(agent: Placed, objects: list[Placed], quality: str = "fast", floor_texture: bool = True) -> World:
+def build_world(agent: Placed, objects: list[Placed], quality: str = "fast",
+                floor_texture: bool | None = None) -> World:
+    """The compiled arena; ``floor_texture`` None takes ``look.FLOOR_TEXTURED``."""
     spec = mujoco.MjSpec()
     spec.modelname = "arena"
     _configure(spec, quality)
     wb = spec.worldbody
-    _add_arena_shell(spec, wb, floor_texture)
+    _add_arena_shell(spec, wb, look.FLOOR_TEXTURED if floor_texture is None else floor_texture)
     if quality == "high":
         spec.lights[0].castshadow = True
     _add_agent(wb, agent)
