@@ -31,9 +31,10 @@ def _render_assets_key(model: mujoco.MjModel) -> str:
 def _sample_textures_nearest(mjr: mujoco.MjrContext) -> None:
     """Sample 2D textures from the nearest mipmap level's nearest texel.
 
-    MuJoCo uploads them trilinear (GL_LINEAR_MIPMAP_LINEAR), which on llvmpipe makes the
-    sand floor cost 9-26% of an 84x84 eye frame; nearest-of-nearest-mipmap costs 3-5% and,
-    being mipmapped, does not sparkle in the distance (tools/profile_floor_texture.py).
+    MuJoCo uploads them trilinear (GL_LINEAR_MIPMAP_LINEAR), which on llvmpipe made the
+    sand floor cost 9-26% of an 84x84 eye frame; nearest-of-nearest-mipmap about half as
+    much and, being mipmapped, it does not sparkle in the distance
+    (tools/profile_floor_texture.py measures it).
     """
     from OpenGL import GL  # PyOpenGL: already loaded by MuJoCo's EGL/OSMesa contexts
 
