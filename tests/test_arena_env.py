@@ -324,3 +324,20 @@ def test_closing_one_env_does_not_blank_another(how):
     for _ in range(5):
         expected = fresh.step(2)[0]
     np.testing.assert_array_equal(frames[-1], expected)
+
+
+@pytest.mark.parametrize("quality", ["fast", "high"])
+@pytest.mark.parametrize("goal", ["GoodGoal", "BadGoal", "GoodGoalMulti"])
+def test_goals_show_animalai_colours_unlit(goal, quality):
+    """Goals are flat and unlit in Animal-AI's on-screen pastels (sipp_pomdp/arena/look.py cites them).
+
+    A large goal straight ahead fills the frame's centre; every pixel there is within 8/255
+    of the target, whatever the lights and shadows do.
+    """
+    from sipp_pomdp.arena.look import GOAL_SCREEN_RGB
+
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=16, r=0) + item(goal, 20, 20, size=(3, 3, 3))), quality=quality)
+    obs, _ = env.reset(seed=0)
+    env.close()
+    centre = obs[37:48, 37:48].reshape(-1, 3).astype(int)
+    assert np.abs(centre - np.array(GOAL_SCREEN_RGB[goal])).max() <= 8, centre.min(0).tolist() + centre.max(0).tolist()
