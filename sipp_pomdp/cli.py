@@ -18,6 +18,7 @@ COMMANDS = {
     "evaluate": ("sipp_pomdp.evaluate", "success rate / score of a trained agent on fixed seeds"),
     "record": ("sipp_pomdp.video", "record MP4 videos of episodes, headless"),
     "report": ("sipp_pomdp.report", "plots and tables from run directories"),
+    "sweep": ("sipp_pomdp.sweep", "train a grid of tasks x agents x seeds, locally or on a Ray cluster"),
     "bench": ("sipp_pomdp.bench", "throughput benchmarks (env, train, atari, peers)"),
 }
 

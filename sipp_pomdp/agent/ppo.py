@@ -48,12 +48,18 @@ def auto_threads() -> int:
     descheduled thread (measured here: 2 threads on 2 busy cores ran the
     update 6x slower than 1). An earlier rule subtracted the load average at
     start, which ran a lone training single-threaded when another job had
-    just finished.
+    just finished. OMP_NUM_THREADS, where set lower, caps it: a scheduler that
+    grants CPUs without pinning them (Ray; `sipp-pomdp sweep --backend ray`
+    sets it to the CPUs a run asked for) says so that way.
     """
     try:
-        return max(1, len(os.sched_getaffinity(0)))
+        cores = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):  # not Linux
-        return max(1, os.cpu_count() or 1)
+        cores = os.cpu_count() or 1
+    asked = os.environ.get("OMP_NUM_THREADS", "").strip()
+    if asked.isdigit() and int(asked) > 0:
+        cores = min(cores, int(asked))
+    return max(1, cores)
 
 
 def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,

@@ -1,0 +1,218 @@
+"""`sipp-pomdp sweep`: a tiny grid (2 tasks x 2 agents x 1 seed) on the local backend and on a
+local Ray, killed and resumed, refused when it changed; grid-file errors with their line."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from sipp_pomdp.agent.config import resolve_config
+from sipp_pomdp.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
+
+TASKS = ["goal", "goal_tunnel"]
+AGENTS = ["ppo", "sipp_replay"]
+RUNS = [f"{t}-{a}-seed0" for t in TASKS for a in AGENTS]
+# 256 live steps in two rows of 64 x 2 envs; 50-step episodes so that the report has numbers
+TINY_GRID = """\
+tasks: [goal, goal_tunnel]
+agents: [ppo, sipp_replay]
+seeds: [0]
+budget: 256
+num_envs: 2
+set:
+  ppo.n_steps: 64
+  ppo.epochs: 1
+  train.checkpoint_every: 128
+  env.max_steps: 50
+out: {out}
+"""
+
+
+def _grid(tmp_path: Path, text: str = TINY_GRID) -> Path:
+    path = tmp_path / "grid.yaml"
+    path.write_text(text.format(out=tmp_path / "out"))
+    return path
+
+
+def _sweep(*args, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sipp_pomdp", "sweep", *map(str, args), "--refresh", "1"],
+                          capture_output=True, text=True, timeout=600, **kwargs)
+
+
+def _live_steps(run_dir: Path) -> list[int]:
+    with open(run_dir / "metrics.csv", newline="") as f:
+        return [int(row["live_steps"]) for row in csv.DictReader(f)]
+
+
+def _assert_finished(out: Path) -> None:
+    for name in RUNS:
+        run_dir = out / name
+        assert _live_steps(run_dir) == [128, 256], name  # no row lost, none twice
+        assert (run_dir / "metrics.csv").read_text().count("live_steps") == 1
+        assert (run_dir / "final.pt").is_file()
+    report = (out / "report" / "final.md").read_text()
+    assert all(f"| {t} " in report for t in TASKS) and all(a in report for a in AGENTS)
+
+
+def test_local_sweep_runs_the_grid_then_skips_it_and_refuses_a_changed_grid(tmp_path):
+    grid = _grid(tmp_path)
+    out = tmp_path / "out"
+    result = _sweep(grid)
+    assert result.returncode == 0, result.stdout + result.stderr
+    _assert_finished(out)
+    # each cell is the run directory `train` makes for the same arguments
+    config = yaml.safe_load((out / "goal_tunnel-sipp_replay-seed0" / "config.yaml").read_text())
+    assert config == resolve_config("sipp_replay", "arena", "goal_tunnel", 0, 256, 2,
+                                    ["ppo.n_steps=64", "ppo.epochs=1", "train.checkpoint_every=128",
+                                     "env.max_steps=50"])
+    assert "4/4 runs finished" in result.stdout and (out / "logs" / "goal-ppo-seed0.log").is_file()
+
+    before = {name: (out / name / "metrics.csv").read_text() for name in RUNS}
+    again = _sweep(grid)
+    assert again.returncode == 0, again.stderr
+    assert "0 run(s) to do" in again.stdout
+    assert {name: (out / name / "metrics.csv").read_text() for name in RUNS} == before
+
+    grid.write_text(grid.read_text().replace("ppo.epochs: 1", "ppo.epochs: 1\n  ppo.lr: 0.0003"))
+    changed = _sweep(grid)
+    assert changed.returncode == 2
+    assert "4 run directories" in changed.stderr and "agent.ppo.lr: 0.0001 -> 0.0003" in changed.stderr
+    assert str(out / "goal-ppo-seed0") in changed.stderr and "--out" in changed.stderr
+    assert {name: (out / name / "metrics.csv").read_text() for name in RUNS} == before
+
+
+def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
+    grid = _grid(tmp_path)
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "sweep", str(grid), "--no-report"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and proc.poll() is None:
+            if any((out / n / "metrics.csv").is_file() and _live_steps(out / n) for n in RUNS):
+                break
+            time.sleep(0.1)
+        assert proc.poll() is None, proc.stderr.read().decode()
+        os.killpg(proc.pid, signal.SIGKILL)  # the sweep and every train it started
+        proc.wait()
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert not all((out / n / "final.pt").is_file() for n in RUNS)
+    states = plan(load_grid(grid))
+    assert "resume" in states.values()  # the run that had written a row
+    result = _sweep(grid)
+    assert result.returncode == 0, result.stdout + result.stderr
+    _assert_finished(out)
+
+
+def test_ray_sweep_runs_the_grid_on_a_local_ray(tmp_path):
+    ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
+    from sipp_pomdp.cli import main
+
+    grid = _grid(tmp_path)
+    ray.init(num_cpus=2, include_dashboard=False, object_store_memory=10**8, log_to_driver=False)
+    try:
+        assert main(["sweep", str(grid), "--backend", "ray", "--refresh", "1"]) == 0
+    finally:
+        ray.shutdown()
+    _assert_finished(tmp_path / "out")
+    assert (tmp_path / "out" / ".sweep").is_file()
+
+
+def test_a_ray_worker_that_cannot_see_the_sweep_folder_fails_clearly(tmp_path):
+    (tmp_path / ".sweep").write_text("the driver's token\n")
+    check_shared_folder(tmp_path, "the driver's token")
+    with pytest.raises(GridError, match="not the sweep's folder.*every node can reach"):
+        check_shared_folder(tmp_path, "another token")  # a same-named local folder, not the shared one
+    with pytest.raises(GridError, match="cannot read .*every node can reach"):
+        check_shared_folder(tmp_path / "missing", "the driver's token")
+
+
+BAD_GRIDS = [
+    ("tasks:\n  - goal\n  - goal_nowhere\nagents: [ppo]\nseeds: [0]\nout: o\n", 3, "tasks", "unknown task"),
+    ("tasks: [goal]\nagents:\n  - ppo\n  - sipp_nope\nseeds: [0]\nout: o\n", 4, "agents", "no agent preset"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nset:\n  ppo.n_steps: 64\n  ppo.nope: 1\nout: o\n", 6,
+     "set.ppo.nope", "unknown key"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nset:\n  ppo.lr:\n    - 0.0001\n    - fast\nout: o\n", 7,
+     "set.ppo.lr", "expected a value like"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: []\nout: o\n", 3, "seeds", "zero seeds"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: 0\nout: o\n", 3, "seeds", "zero seeds"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nbudget: -5\nout: o\n", 4, "budget", "positive"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nbudget:\n  goal: 100\n  goal_tunnel: 200\nout: o\n", 6,
+     "budget.goal_tunnel", "not a task of this grid"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nsteps: 100\nout: o\n", 4, "steps", "unknown key"),
+    ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nnum_envs: 1\nset:\n  ppo.n_steps: 2\n  ppo.minibatches: 7\n"
+     "out: o\n", 5, "set", "minibatches=7 exceeds"),
+]
+
+
+@pytest.mark.parametrize("text, line, field, message", BAD_GRIDS)
+def test_a_bad_grid_names_its_line_and_field(tmp_path, text, line, field, message):
+    grid = tmp_path / "grid.yaml"
+    grid.write_text(text)
+    with pytest.raises(GridError) as err:
+        load_grid(grid)
+    assert str(err.value).startswith(f"{grid}:{line}: {field}: "), str(err.value)
+    assert message in str(err.value)
+
+
+def test_a_bad_grid_starts_nothing(tmp_path):
+    grid = tmp_path / "grid.yaml"
+    grid.write_text(f"tasks: [goal]\nagents: [ppo]\nseeds: [0]\nset:\n  ppo.nope: 1\nout: {tmp_path / 'out'}\n")
+    result = _sweep(grid)
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"sipp-pomdp sweep: error: {grid}:5: set.ppo.nope: --set 'ppo.nope=1': unknown key")
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in result.stderr and not (tmp_path / "out").exists()
+
+
+def test_set_lists_expand_as_a_product_with_named_run_directories(tmp_path):
+    grid = tmp_path / "grid.yaml"
+    grid.write_text("tasks: [goal]\nagents: [ppo]\nseeds: 2\nset:\n  ppo.lr: [1.0e-4, 3e-4]\n  ppo.epochs: 2\n"
+                    "out: o\n")
+    cells = load_grid(grid)
+    assert [c.name for c in cells] == ["goal-ppo-ppo.lr=0.0001-seed0", "goal-ppo-ppo.lr=0.0001-seed1",
+                                       "goal-ppo-ppo.lr=3e-4-seed0", "goal-ppo-ppo.lr=3e-4-seed1"]
+    assert [c.config["agent"]["ppo"]["lr"] for c in cells] == [1e-4, 1e-4, 3e-4, 3e-4]
+    assert all(c.config["agent"]["ppo"]["epochs"] == 2 and c.run_dir.parent == Path("o").resolve() for c in cells)
+
+
+def test_shipped_grids_are_the_papers_experiments():
+    arenas = load_grid(sweeps_dir() / "paper_arenas.yaml")
+    assert len(arenas) == 5 * 2 * 5
+    budgets = {(c.config["env"]["name"], c.config["agent"]["name"]): c.config["total_steps"] for c in arenas}
+    assert budgets[("goal", "ppo")] == 1_000_000 and budgets[("goal_on_wall", "sipp_replay")] == 2_000_000
+    assert {c.config["agent"]["name"] for c in arenas} == {"ppo", "sipp_replay"}
+    atari = load_grid(sweeps_dir() / "paper_atari.yaml")
+    assert {c.env_name for c in atari} == {"Gravitar", "Venture", "Solaris"}
+    assert {c.config["agent"]["name"] for c in atari} == {"atari_rnd", "atari_rnd_sipp"}
+    assert {c.config["total_steps"] for c in atari} == {500_000_000}
+
+
+def test_local_slots_pin_cores_and_share_gpus():
+    assert local_slots([0, 1, 2, 3, 4], 2, [], 0) == [([0, 1], None), ([2, 3], None)]
+    assert local_slots([0, 1, 2, 3], 1, ["0", "1"], 0.5) == [([0], "0"), ([1], "1"), ([2], "0"), ([3], "1")]
+    assert local_slots(list(range(8)), 2, ["0", "1", "2", "3"], 2) == [([0, 1], "0,1"), ([2, 3], "2,3")]
+    with pytest.raises(GridError, match="more than the 2 cores"):
+        local_slots([0, 1], 4, [], 0)
+    with pytest.raises(GridError, match="no CUDA device"):
+        local_slots([0, 1], 1, [], 1)
+
+
+def test_torch_threads_follow_omp_num_threads_where_lower(monkeypatch):
+    from sipp_pomdp.agent.ppo import auto_threads
+
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
+    cores = auto_threads()
+    monkeypatch.setenv("OMP_NUM_THREADS", "1")
+    assert auto_threads() == 1
+    monkeypatch.setenv("OMP_NUM_THREADS", "999")
+    assert auto_threads() == cores
