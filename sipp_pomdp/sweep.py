@@ -787,7 +787,10 @@ def run(args: argparse.Namespace) -> int:
             for cell in cells:
                 print(f"{states[cell.name]:<7} {cell.run_dir}  ({cell.config['total_steps']:,} live steps)")
             return 0
-        out.mkdir(parents=True, exist_ok=True)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise GridError(f"cannot make the output folder {out}: {exc.strerror}") from None
         display = Display(cells, states, args.refresh)
         previous = signal.signal(signal.SIGTERM, _raise_stop)
         started = time.monotonic()

@@ -113,18 +113,50 @@ def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
     _assert_finished(out)
 
 
-def test_ray_sweep_runs_the_grid_on_a_local_ray(tmp_path):
+def _kill_the_ray_worker_of_a_run_once_it_logs(out: Path, killed: list) -> None:
+    """SIGKILL the Ray worker (the parent of a `train` process) once that run has a metrics row."""
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline:
+        for name in RUNS:
+            if not ((out / name / "metrics.csv").is_file() and _live_steps(out / name)):
+                continue
+            for pid in filter(str.isdigit, os.listdir("/proc")):
+                try:
+                    cmdline = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+                    parent = int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
+                    parent_cmd = Path(f"/proc/{parent}/cmdline").read_bytes()
+                except (OSError, ValueError, IndexError):
+                    continue
+                if b"train" in cmdline and str(out / name).encode() in cmdline and b"ray" in parent_cmd:
+                    os.kill(parent, signal.SIGKILL)
+                    killed.append(name)
+                    return
+        time.sleep(0.1)
+
+
+def test_ray_sweep_runs_the_grid_on_a_local_ray_and_retries_a_dead_worker(tmp_path):
     ray = pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
+    import threading
+
     from sipp_pomdp.cli import main
 
     grid = _grid(tmp_path)
+    out = tmp_path / "out"
+    killed: list[str] = []
+    killer = threading.Thread(target=_kill_the_ray_worker_of_a_run_once_it_logs, args=(out, killed), daemon=True)
     ray.init(num_cpus=2, include_dashboard=False, object_store_memory=10**8, log_to_driver=False)
     try:
+        killer.start()
         assert main(["sweep", str(grid), "--backend", "ray", "--refresh", "1"]) == 0
     finally:
         ray.shutdown()
-    _assert_finished(tmp_path / "out")
-    assert (tmp_path / "out" / ".sweep").is_file()
+    killer.join(timeout=5)
+    _assert_finished(out)
+    assert (out / ".sweep").is_file()
+    # the run whose worker died was retried by Ray and resumed from its checkpoint
+    assert len(killed) == 1
+    log = (out / "logs" / f"{killed[0]}.log").read_text()
+    assert log.count("$ sipp-pomdp train") == 2 and "$ sipp-pomdp train --resume" in log
 
 
 def test_a_ray_worker_that_cannot_see_the_sweep_folder_fails_clearly(tmp_path):
