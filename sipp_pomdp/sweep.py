@@ -373,7 +373,10 @@ def plan(cells: list[Cell]) -> dict[str, str]:
             conflicts.append(f"{run_dir}: holds files but no config.yaml, so it is not a run directory")
             continue
         stored = read_run_config(run_dir)
-        diff = _same_but_budget(stored, cell.config)
+        asked = cell.config
+        if asked["train"].get("precision") == "auto":  # a run records what auto decided (on its machine)
+            asked = {**asked, "train": {**asked["train"], "precision": stored["train"].get("precision", "fp32")}}
+        diff = _same_but_budget(stored, asked)
         if not diff and stored["total_steps"] != cell.config["total_steps"]:
             try:
                 _new_budget(stored, cell.config["total_steps"], run_dir)

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from sipp_pomdp.agent.config import resolve_config
+from sipp_pomdp.agent.config import resolve_config, with_precision
 from sipp_pomdp.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
 
 TASKS = ["goal", "goal_tunnel"]
@@ -68,9 +68,9 @@ def test_local_sweep_runs_the_grid_then_skips_it_and_refuses_a_changed_grid(tmp_
     _assert_finished(out)
     # each cell is the run directory `train` makes for the same arguments
     config = yaml.safe_load((out / "goal_tunnel-sipp_replay-seed0" / "config.yaml").read_text())
-    assert config == resolve_config("sipp_replay", "arena", "goal_tunnel", 0, 256, 2,
-                                    ["ppo.n_steps=64", "ppo.epochs=1", "train.checkpoint_every=128",
-                                     "env.max_steps=50"])
+    asked = resolve_config("sipp_replay", "arena", "goal_tunnel", 0, 256, 2,
+                           ["ppo.n_steps=64", "ppo.epochs=1", "train.checkpoint_every=128", "env.max_steps=50"])
+    assert config == with_precision(asked, "cpu")[0]  # a run records the precision train.precision=auto chose
     assert "4/4 runs finished" in result.stdout and (out / "logs" / "goal-ppo-seed0.log").is_file()
 
     before = {name: (out / name / "metrics.csv").read_text() for name in RUNS}
