@@ -627,7 +627,7 @@ def run_local(cells: list[Cell], states: dict[str, str], display: Display, cores
                 display.event(f"{states[cell.name]} {cell.name}" + ("" if rc == 0 else f" (exit {rc}): {log_tail(cell)}"))
             display.draw()
             time.sleep(0.5)
-    except _Stop:
+    except (_Stop, KeyboardInterrupt):
         for cell, proc in running.values():
             proc.terminate()  # train unwinds on SIGTERM; the run resumes from its last checkpoint
             states[cell.name] = "stopped"
@@ -684,7 +684,10 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
     except ImportError:
         raise GridError("--backend ray needs Ray: pip install 'sipp-pomdp[ray]'") from None
     if not ray.is_initialized():
-        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+        try:
+            ray.init(address=address, include_dashboard=False, log_to_driver=False)
+        except (ConnectionError, ValueError, RuntimeError) as exc:
+            raise GridError(f"cannot start or reach Ray{f' at {address}' if address else ''}: {exc}") from None
     token = uuid.uuid4().hex
     from sipp_pomdp.agent.checkpoint import atomic_write_text
 
@@ -715,7 +718,7 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
                 if read_progress(cell.run_dir, cell.metric)["live_steps"] is not None:
                     states[cell.name] = "running"
             display.draw()
-    except _Stop:
+    except (_Stop, KeyboardInterrupt):
         for ref, cell in pending.items():
             ray.cancel(ref, force=True)
             states[cell.name] = "stopped"
@@ -752,7 +755,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "Train every cell of a grid file (tasks x agents x seeds x set values), each an ordinary train run "
         "directory in the grid's output folder; re-running the command skips finished runs and resumes the "
         "others. With --backend ray the output folder must be on a path every node can reach (a shared "
-        "filesystem mounted at the same path): each worker checks it and fails with a clear message if not.")
+        "filesystem mounted at the same path): each worker checks it and fails with a clear message if not. "
+        "A grid file holds tasks (or arenas: arena files, or atari: games), agents, seeds (a list or a count), "
+        "set (KEY: value or KEY: [values], a product), budget (live steps: a number or one per task), num_envs "
+        "and out; see sweeps/paper_arenas.yaml.")
     parser.add_argument("grid", metavar="GRID", help="a grid file, or a shipped grid: paper_arenas, paper_atari")
     parser.add_argument("--out", help="output folder (default: the grid's `out`)")
     parser.add_argument("--steps", type=int, help="one live-step budget for every run, e.g. a short try of a grid "

@@ -175,6 +175,8 @@ BAD_GRIDS = [
      "set.ppo.nope", "unknown key"),
     ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nset:\n  ppo.lr:\n    - 0.0001\n    - fast\nout: o\n", 7,
      "set.ppo.lr", "expected a value like"),
+    ("atari:\n  - Gravitar\n  - Gravitr\nagents: [atari_rnd]\nseeds: [0]\nout: o\n", 3, "atari",
+     "unknown Atari game"),
     ("tasks: [goal]\nagents: [ppo]\nseeds: []\nout: o\n", 3, "seeds", "zero seeds"),
     ("tasks: [goal]\nagents: [ppo]\nseeds: 0\nout: o\n", 3, "seeds", "zero seeds"),
     ("tasks: [goal]\nagents: [ppo]\nseeds: [0]\nbudget: -5\nout: o\n", 4, "budget", "positive"),
