@@ -32,7 +32,8 @@ ppo:
 replay:                   # SIPP's REPLAY strategy (DESIGN.md)
   enabled: false          # RND alone: no imitation buffer
   buffer_size: 1          # L: episodes kept (the SIPP paper's Atari value, used when enabled)
-  prob: 0.1               # epsilon: chance that an env replays the stored episode at an episode boundary (SIPP paper, Atari)
+  prob: 0.1               # epsilon: chance that a slot replays, per rollout segment (or per episode: draw) (SIPP paper, Atari)
+  draw: segment           # segment: a slot replays its whole n_steps segment, so about prob of the data is replayed (Algorithm 2, ours with vector envs); episode: draw at each episode boundary (ablation)
   threshold: 0.0          # an episode must have a return above this to be stored (SIPP paper)
   logp: current           # log-probabilities of replayed actions: current (network, SIPP) or zero (PPO+D's p=1)
 

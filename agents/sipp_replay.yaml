@@ -35,7 +35,8 @@ ppo:
 replay:                   # SIPP's REPLAY strategy (DESIGN.md)
   enabled: true           # keep the best episodes and replay them
   buffer_size: 10         # L: episodes kept, the highest returns so far (paper)
-  prob: 0.3               # epsilon: chance that a slot replays a stored episode at an episode boundary (paper)
+  prob: 0.3               # epsilon: chance that a slot replays, per rollout segment (or per episode: draw) (paper)
+  draw: segment           # segment: a slot replays its whole n_steps segment, so about prob of the data is replayed (Algorithm 2, ours with vector envs); episode: draw at each episode boundary (ablation)
   threshold: 0.0          # an episode must have a return above this to be stored (paper)
   logp: current           # log-probabilities of replayed actions: current (network, SIPP) or zero (PPO+D's p=1)
 

@@ -118,3 +118,36 @@ def test_ten_paper_episodes_fit_in_about_250_mb():
         buffer.add(Episode(frames, np.zeros(1000, np.int64), rewards, terminated=True))
     assert len(buffer) == 10
     assert buffer.nbytes < 250e6
+
+
+def test_among_equal_returns_the_shorter_episode_wins():
+    """With binary rewards every success ties: a 900-step meander must not push out a 60-step
+    success, and a shorter success evicts the longest one."""
+    buffer = ImitationBuffer(capacity=2, threshold=0.0)
+    assert buffer.add(_episode(1.0, tag=1, length=60))
+    assert buffer.add(_episode(1.0, tag=2, length=100))
+    assert not buffer.add(_episode(1.0, tag=3, length=900))  # longer than every stored success
+    assert _tags(buffer) == [1, 2]
+    assert buffer.add(_episode(1.0, tag=4, length=80))       # evicts the 100-step one, not the oldest
+    assert _tags(buffer) == [1, 4]
+    assert buffer.add(_episode(2.0, tag=5, length=900))      # the return still ranks first
+    assert _tags(buffer) == [1, 5]
+    assert buffer.add(_episode(1.0, tag=6, length=60))       # equal return and length: the newer
+    assert _tags(buffer) == [5, 6]
+
+
+def test_a_recorder_reuses_its_frames_without_touching_stored_episodes():
+    buffer = ImitationBuffer(capacity=2, threshold=0.0)
+    recorder = EpisodeRecorder()
+    stored = []
+    for episode_number, length in enumerate([300, 5]):  # 300 > the first allocation: it grows
+        recorder.start(np.full((4, 2, 2, 3), episode_number * 100, np.uint8))
+        for t in range(length):
+            recorder.step(0, float(t == length - 1), np.full((4, 2, 2, 3), episode_number * 100 + t % 50 + 1, np.uint8))
+        episode = recorder.finish(terminated=True)
+        assert buffer.add(episode)
+        stored.append(buffer.episodes[-1])
+    assert [len(e) for e in stored] == [300, 5] and [len(e.frames) for e in stored] == [301, 6]
+    first = stored[0].frames
+    assert first[0].max() == 0 and first[1:, 0, 0, 0].tolist() == [t % 50 + 1 for t in range(300)]
+    assert stored[1].frames[:, 0, 0, 0].tolist() == [100, 101, 102, 103, 104, 105]

@@ -185,8 +185,12 @@ def validate(config: dict) -> None:
     replay = config["agent"]["replay"]
     if not 0.0 <= replay["prob"] < 1.0:
         raise ConfigError(f"replay.prob must be in [0, 1), got {replay['prob']}: it is the chance that a slot "
-                          "replays at an episode boundary, and replayed steps are not live steps, so at 1 no "
-                          "slot acts live again once the buffer holds an episode and total_steps is never reached")
+                          "replays (a rollout segment, or an episode with replay.draw=episode), and replayed steps "
+                          "are not live steps, so at 1 no slot acts live once the buffer holds an episode and "
+                          "total_steps is never reached")
+    draw = replay.get("draw", "episode")  # a run from before replay.draw used the episode draw
+    if draw not in ("segment", "episode"):
+        raise ConfigError(f"replay.draw must be 'segment' or 'episode', got {draw!r}")
     if replay["logp"] not in ("current", "zero"):
         raise ConfigError(f"replay.logp must be 'current' or 'zero', got {replay['logp']!r}")
     if replay["buffer_size"] < 1:

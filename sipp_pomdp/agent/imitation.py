@@ -11,7 +11,7 @@ start repeat the reset frame.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -47,10 +47,12 @@ def frame_stack(frames: np.ndarray, t: int, stack_size: int) -> np.ndarray:
 class ImitationBuffer:
     """The L highest-return episodes seen so far whose return exceeds ``threshold``.
 
-    A full buffer admits an episode whose return is at least the lowest stored
-    return and evicts the lowest, the oldest among equals: ties go to the newer
-    episode, so with a binary reward the buffer is a FIFO queue of the last L
-    successes.
+    Among equal returns the shorter episode ranks higher (with binary rewards
+    every success ties, and a short success is the better demonstration), and
+    among equal return and length the newer. A full buffer admits an episode
+    that ranks at least as high as its lowest-ranked one and evicts that one,
+    so with a binary reward and equal lengths it is a FIFO queue of the last
+    L successes.
     """
 
     def __init__(self, capacity: int, threshold: float):
@@ -64,15 +66,26 @@ class ImitationBuffer:
     def __len__(self) -> int:
         return len(self.episodes)
 
+    @staticmethod
+    def _rank(episode: Episode) -> tuple[float, int]:
+        """Higher is better: the return, then the shorter (arrival breaks the remaining ties)."""
+        return episode.ret, -len(episode)
+
     def add(self, episode: Episode) -> bool:
-        """Offer a finished episode; True if it was stored."""
+        """Offer a finished episode; True if it was stored.
+
+        A stored episode whose frames are a view (a recorder's reused array)
+        is stored with a copy of them, so the recorder may overwrite its own."""
         if episode.ret <= self.threshold:
             return False
         if len(self.episodes) >= self.capacity:
-            worst = min(range(len(self.episodes)), key=lambda i: (self.episodes[i].ret, self.episodes[i].arrival))
-            if episode.ret < self.episodes[worst].ret:
+            worst = min(range(len(self.episodes)),
+                        key=lambda i: (self._rank(self.episodes[i]), self.episodes[i].arrival))
+            if self._rank(episode) < self._rank(self.episodes[worst]):
                 return False
             del self.episodes[worst]
+        if episode.frames.base is not None:
+            episode = replace(episode, frames=episode.frames.copy())
         episode.arrival = self.arrivals
         self.arrivals += 1
         self.episodes.append(episode)
@@ -118,26 +131,46 @@ class ImitationBuffer:
 
 
 class EpisodeRecorder:
-    """Collects one env slot's live episode as single frames while it is played."""
+    """Collects one env slot's live episode as single frames while it is played.
+
+    Frames are written straight into one growing uint8 array that the
+    recorder reuses from episode to episode (one copy per frame, the
+    unavoidable one); ``finish`` hands out a view of it, valid until the next
+    ``start``, and the buffer copies the few episodes it keeps."""
 
     def __init__(self):
-        self.frames: list[np.ndarray] = []
+        self._frames: np.ndarray | None = None
+        self.length = 0  # frames written
         self.actions: list[int] = []
         self.rewards: list[float] = []
 
     def start(self, obs: np.ndarray) -> None:
         """Begin an episode at its first observation (a stack; its newest frame is kept)."""
-        self.frames = [np.array(obs[-1], copy=True)]
+        frame = obs[-1]
+        if self._frames is None or self._frames.shape[1:] != frame.shape or self._frames.dtype != frame.dtype:
+            self._frames = np.empty((256,) + frame.shape, frame.dtype)
+        self._frames[0] = frame
+        self.length = 1
         self.actions, self.rewards = [], []
 
     def step(self, action: int, reward: float, next_obs: np.ndarray) -> None:
         """Record a transition; ``next_obs`` is the final observation when the episode ended."""
-        self.frames.append(np.array(next_obs[-1], copy=True))
+        if self.length == len(self._frames):  # grow by doubling: amortised O(1) a frame
+            grown = np.empty((2 * len(self._frames),) + self._frames.shape[1:], self._frames.dtype)
+            grown[:self.length] = self._frames
+            self._frames = grown
+        self._frames[self.length] = next_obs[-1]
+        self.length += 1
         self.actions.append(int(action))
         self.rewards.append(float(reward))
 
+    @property
+    def frames(self) -> np.ndarray:
+        return self._frames[:self.length]
+
     def finish(self, terminated: bool) -> Episode:
-        return Episode(frames=np.stack(self.frames), actions=np.asarray(self.actions, dtype=np.int64),
+        """The episode so far; its frames are a view, overwritten by the next ``start``."""
+        return Episode(frames=self.frames, actions=np.asarray(self.actions, dtype=np.int64),
                        rewards=np.asarray(self.rewards, dtype=np.float32), terminated=bool(terminated))
 
 

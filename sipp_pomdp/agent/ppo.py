@@ -12,12 +12,13 @@ Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
    unclipped intrinsic value loss and the predictor loss), with advantage
    normalisation and gradient-norm clipping.
 
-REPLAY (SIPP, "Match or Replay"; DESIGN.md): at every episode boundary a
-slot, with probability ``replay.prob`` and a non-empty buffer, plays back a
-stored episode instead of acting; its live env stays paused (see slots.py).
-Finished live episodes whose extrinsic return beats the threshold are
-offered to the buffer. Replayed steps are not interactions: they are counted
-apart from ``live_steps``, the budget and every x-axis.
+REPLAY (SIPP, "Match or Replay"; DESIGN.md) lives in replay.py behind one
+object: by default, for each slot and rollout, with probability
+``replay.prob`` the slot's segment is played back from the imitation buffer
+while its live env stays paused (see slots.py); ``collect`` only asks it
+which slots replay and what they observe and do, and tells it what the live
+envs did. Replayed steps are not interactions: they are counted apart from
+``live_steps``, the budget and every x-axis.
 """
 
 from __future__ import annotations
@@ -30,8 +31,8 @@ import numpy as np
 import torch
 from torch.distributions import Categorical
 
-from sipp_pomdp.agent.imitation import EpisodeRecorder, ImitationBuffer, Playback
 from sipp_pomdp.agent.networks import ActorCritic
+from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.slots import make_slots
 from sipp_pomdp.agent.storage import RolloutStorage
 
@@ -175,12 +176,9 @@ class PPO:
         self.optimizer = torch.optim.Adam(params, lr=self.cfg["lr"], eps=self.cfg["adam_eps"], fused=True)
         self.storage = RolloutStorage(self.cfg["n_steps"], self.num_envs, self.obs_shape, rnd_frame_shape)
 
-        self.buffer = None
-        if self.replay_cfg["enabled"]:
-            if self.replay_cfg["logp"] not in ("current", "zero"):
-                raise ValueError(f"replay.logp must be 'current' or 'zero', got {self.replay_cfg['logp']!r}")
-            self.buffer = ImitationBuffer(self.replay_cfg["buffer_size"], self.replay_cfg["threshold"])
         self.rng = np.random.default_rng(seed)  # replay decisions and RND's random warm-up actions
+        self.replay = (Replay(self.replay_cfg, self.num_envs, self.stack_size, self.rng)
+                       if self.replay_cfg["enabled"] else None)
 
         # counters (checkpointed)
         self.live_steps = 0       # env interactions: the budget and every x-axis
@@ -190,11 +188,14 @@ class PPO:
 
         # per-slot state (not checkpointed: a resumed run starts fresh episodes)
         self.live_obs: np.ndarray | None = None
-        self.playback: list[Playback | None] = [None] * self.num_envs
-        self.recorders = [EpisodeRecorder() for _ in range(self.num_envs)] if self.buffer is not None else None
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
         self.next_value = self.next_value_int = None
+
+    @property
+    def buffer(self):
+        """REPLAY's imitation buffer, or None without REPLAY."""
+        return self.replay.buffer if self.replay is not None else None
 
     # ------------------------------------------------------------------ slots
 
@@ -212,8 +213,9 @@ class PPO:
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
-        for i in range(self.num_envs):
-            self._begin_episode(i)
+        if self.replay is not None:
+            for i in range(self.num_envs):
+                self.replay.start(i, self.live_obs[i])
 
     def _rnd_warm_up(self, steps_per_slot: int) -> None:
         """Random-action steps (counted as live steps: they are interactions) whose
@@ -230,22 +232,17 @@ class PPO:
                 self.rnd.update_obs_stats(torch.from_numpy(np.concatenate(frames)))
                 frames = []
 
-    def _begin_episode(self, i: int) -> None:
-        """At a slot's episode boundary: replay a stored episode with probability
-        ``replay.prob`` (if the buffer has one), else resume the live env."""
-        if self.buffer is not None and len(self.buffer) > 0 and self.rng.random() < self.replay_cfg["prob"]:
-            self.playback[i] = Playback(self.buffer.sample(self.rng), self.stack_size)
-            return
-        self.playback[i] = None
-        if self.recorders is not None:
-            self.recorders[i].start(self.live_obs[i])
+    def replaying(self) -> np.ndarray:
+        """(N,) bool: which slots play back a stored episode now."""
+        if self.replay is None:
+            return np.zeros(self.num_envs, bool)
+        return np.array([self.replay.replaying(i) for i in range(self.num_envs)])
 
     def current_obs(self) -> np.ndarray:
         """What each slot observes now: its live obs, or its replay's rebuilt stack."""
         obs = self.live_obs.copy()
-        for i, playback in enumerate(self.playback):
-            if playback is not None:
-                obs[i] = playback.obs()
+        for i in np.flatnonzero(self.replaying()):
+            obs[i] = self.replay.observation(i)
         return obs
 
     # ------------------------------------------------------------------ 1. collect
@@ -259,11 +256,13 @@ class PPO:
         torch.set_num_threads(self.update_threads)
         s, gamma = self.storage, self.cfg["gamma"]
         reward_clip = self.cfg["reward_clip"]
-        zero_logp = self.replay_cfg["logp"] == "zero"
+        zero_logp = self.replay is not None and self.replay.zero_logp
         finished = []  # live episodes that ended in this rollout
         live_before, replayed_before = self.live_steps, self.replayed_steps
+        if self.replay is not None:
+            self.replay.begin_rollout()
         for t in range(s.n_steps):
-            replaying = np.array([p is not None for p in self.playback])
+            replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
             logits, value, value_int = self.model(s.obs[t])
             dist = Categorical(logits=logits)
@@ -271,7 +270,7 @@ class PPO:
             if replaying.any():
                 idx = np.flatnonzero(replaying)
                 actions[torch.from_numpy(idx).to(actions.device)] = torch.tensor(
-                    [self.playback[i].action() for i in idx], device=actions.device)
+                    [self.replay.action(i) for i in idx], device=actions.device)
             logp = dist.log_prob(actions)
             if zero_logp and replaying.any():  # PPO+D: the demonstrator's action had probability 1
                 logp[torch.from_numpy(replaying).to(logp.device)] = 0.0
@@ -287,9 +286,9 @@ class PPO:
             stepped = self.envs.step_many({i: int(actions_np[i]) for i in range(self.num_envs) if not replaying[i]})
             for i in range(self.num_envs):
                 if replaying[i]:
-                    reward, ended, truncated, final_obs = self.playback[i].step()
+                    reward, ended, truncated, final_obs = self.replay.step(i)
                     self.replayed_steps += 1
-                    next_obs_for_rnd[i] = final_obs if ended else self.playback[i].obs()
+                    next_obs_for_rnd[i] = final_obs if ended else self.replay.observation(i)
                 else:
                     step = stepped[i]
                     reward, ended, truncated, final_obs = step.reward, step.ended, step.truncated, step.final_obs
@@ -298,16 +297,14 @@ class PPO:
                     next_obs_for_rnd[i] = final_obs if ended else step.obs
                     self.episode_return[i] += reward
                     self.episode_length[i] += 1
-                    if self.recorders is not None:
-                        self.recorders[i].step(int(actions_np[i]), reward, final_obs if ended else step.obs)
+                    if self.replay is not None:
+                        self.replay.record(i, int(actions_np[i]), reward, final_obs if ended else step.obs)
                     if ended:
                         finished.append(self._finish_live_episode(i, step))
                 rewards[i] = reward if reward_clip is None else np.clip(reward, -reward_clip, reward_clip)
                 ends[i] = float(ended)
                 if truncated:
                     truncated_finals.append((i, final_obs))
-                if ended:
-                    self._begin_episode(i)
             if truncated_finals:  # cut by the time limit, not terminal: bootstrap from the final obs
                 idx = [i for i, _ in truncated_finals]
                 _, final_values, _ = self.model(torch.from_numpy(np.stack([o for _, o in truncated_finals])))
@@ -337,8 +334,8 @@ class PPO:
         self.episodes += 1
         self.episode_return[i] = 0.0
         self.episode_length[i] = 0
-        if self.recorders is not None:
-            self.buffer.add(self.recorders[i].finish(terminated=step.terminated))
+        if self.replay is not None:
+            self.replay.episode_ended(i, step.terminated, step.obs)
         return episode
 
     def _intrinsic_rewards(self) -> float:
