@@ -20,11 +20,18 @@ How the numbers are made, so a reader can check them:
   weighted by the number of episodes finished in each row (``new_episodes``,
   or the increments of the cumulative ``episodes``). Across seeds: the mean, the
   sample standard deviation (ddof=1), and with 3 or more seeds the
-  interquartile mean (IQM, ``scipy.stats.trim_mean(x, 0.25)``, as rliable
-  computes it) with a 95% percentile-bootstrap confidence interval over seeds
-  (``scipy.stats.bootstrap``, 10,000 resamples, fixed seed). rliable itself
-  is not used because it pulls in pandas, statsmodels, arch and seaborn.
-  The table lists how far (in live steps) each run went.
+  interquartile mean (IQM) with a 95% stratified-bootstrap confidence
+  interval over seeds, from rliable (Agarwal et al. 2021:
+  ``metrics.aggregate_iqm``, ``library.get_interval_estimates``, 2,000
+  resamples, fixed seed). The table lists how far (in live steps) each run went.
+- **Probability of improvement** (rliable's ``probability_of_improvement``,
+  with its 95% stratified-bootstrap CI): for each task that has runs of both
+  agents of a pair (``sipp_replay`` vs ``ppo``: "P(REPLAY > PPO)"; ``rnd_sipp``
+  vs ``rnd``), the chance that a random run of the first ends with a higher
+  final value than a random run of the second (ties count half).
+- **Performance profiles** (rliable's ``create_performance_profile``): for
+  the arena tasks where every agent has 3 or more runs, the fraction of runs
+  whose final value exceeds tau, with 95% bootstrap bands (``profiles.png/.svg``).
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures
   quoted from the paper, and one learning-curve plot per game, with frames
   (live steps x 4, the frame-skip) on the x-axis.
@@ -61,8 +68,11 @@ ATARI_FRAME_SKIP = 4
 # Preset stem -> the paper's name for the agent.
 ATARI_AGENT_LABELS = {"atari_rnd": "RND", "atari_rnd_sipp": "RND+SIPP"}
 
-BOOTSTRAP_RESAMPLES = 10_000
+BOOTSTRAP_RESAMPLES = 2000  # as rliable's own examples for probability of improvement and profiles
 CONFIDENCE = 0.95
+MIN_RUNS_FOR_PROFILES = 3
+# (agent, baseline) preset pairs whose probability of improvement is reported, with their names.
+IMPROVEMENT_PAIRS = [("sipp_replay", "ppo", "REPLAY", "PPO"), ("rnd_sipp", "rnd", "RND+SIPP", "RND")]
 
 
 class ReportError(ValueError):
@@ -305,34 +315,71 @@ def final_value(run: Run, fraction: float) -> float:
 
 
 def interquartile_mean(x: np.ndarray) -> float:
-    from scipy.stats import trim_mean
+    from rliable import metrics
 
-    return float(trim_mean(np.asarray(x, dtype=float), proportiontocut=0.25))
+    return float(metrics.aggregate_iqm(np.asarray(x, dtype=float).reshape(-1, 1)))
+
+
+def _interval(score_dict: dict, func, seed: int) -> tuple[float, float, float]:
+    """rliable's point estimate and 95% stratified-bootstrap CI of ``func`` over ``score_dict``'s
+    one entry -> (point, low, high)."""
+    from rliable import library as rly
+
+    with warnings.catch_warnings():  # arch warns about degenerate resamples of tiny samples
+        warnings.simplefilter("ignore")
+        points, intervals = rly.get_interval_estimates(
+            score_dict, lambda *scores: np.array([func(*scores)]), reps=BOOTSTRAP_RESAMPLES,
+            confidence_interval_size=CONFIDENCE, random_state=np.random.RandomState(seed))
+    (key,) = score_dict
+    return float(points[key][0]), float(intervals[key][0, 0]), float(intervals[key][1, 0])
 
 
 def iqm_confidence_interval(x: np.ndarray, seed: int = 0) -> tuple[float, float]:
-    """95% percentile-bootstrap CI of the IQM, resampling seeds."""
-    from scipy.stats import bootstrap
+    """95% stratified-bootstrap CI of the IQM over seeds (rliable)."""
+    from rliable import metrics
 
     x = np.asarray(x, dtype=float)
     if np.all(x == x[0]):  # bootstrap of a constant is that constant
         return float(x[0]), float(x[0])
-    res = bootstrap(
-        (x,),
-        lambda s, axis=-1: _trim_mean_axis(s, axis),
-        n_resamples=BOOTSTRAP_RESAMPLES,
-        confidence_level=CONFIDENCE,
-        method="percentile",
-        vectorized=True,
-        rng=np.random.default_rng(seed),
-    )
-    return float(res.confidence_interval.low), float(res.confidence_interval.high)
+    _, low, high = _interval({"x": x.reshape(-1, 1)}, metrics.aggregate_iqm, seed)
+    return low, high
 
 
-def _trim_mean_axis(sample: np.ndarray, axis: int) -> np.ndarray:
-    from scipy.stats import trim_mean
+@dataclass
+class Improvement:
+    """P(agent > baseline) on one task, from each group's final values."""
 
-    return trim_mean(sample, proportiontocut=0.25, axis=axis)
+    task: str
+    agent: str
+    baseline: str
+    label: str  # e.g. "P(REPLAY > PPO)"
+    runs: tuple[int, int]
+    probability: float
+    low: float
+    high: float
+
+
+def probability_of_improvement(task: str, agent: "Summary", baseline: "Summary", label: str,
+                               seed: int = 0) -> Improvement:
+    """rliable's probability of improvement of ``agent`` over ``baseline`` with its 95% CI."""
+    from rliable import metrics
+
+    pair = (agent.finals.reshape(-1, 1).astype(float), baseline.finals.reshape(-1, 1).astype(float))
+    point, low, high = _interval({"pair": pair}, metrics.probability_of_improvement, seed)
+    return Improvement(task, agent.agent, baseline.agent, label, (len(agent.finals), len(baseline.finals)),
+                       point, low, high)
+
+
+def improvements(summaries: list["Summary"]) -> list[Improvement]:
+    """P(agent > baseline) for every task holding both agents of an ``IMPROVEMENT_PAIRS`` pair."""
+    by_key = {(s.task, s.agent): s for s in summaries}
+    out = []
+    for task in dict.fromkeys(s.task for s in summaries):
+        for agent, baseline, name, base_name in IMPROVEMENT_PAIRS:
+            if (task, agent) in by_key and (task, baseline) in by_key:
+                out.append(probability_of_improvement(task, by_key[task, agent], by_key[task, baseline],
+                                                      f"P({name} > {base_name})"))
+    return out
 
 
 def summarize(task: str, agent: str, runs: list[Run], final_fraction: float) -> Summary:
@@ -434,10 +481,30 @@ def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str
         "",
         f"Final = episode-weighted mean of the metric over each run's last {final_fraction:.0%} of live steps. "
         "std = sample standard deviation across seeds (ddof=1). IQM (3+ seeds) = 25%-trimmed mean across seeds, "
-        f"with a {CONFIDENCE:.0%} percentile-bootstrap CI over seeds ({BOOTSTRAP_RESAMPLES} resamples). "
+        f"with a {CONFIDENCE:.0%} stratified-bootstrap CI over seeds (rliable, {BOOTSTRAP_RESAMPLES} resamples). "
         "Live steps count env interactions only (replayed steps excluded).",
     ]
     return "\n".join(lines) + "\n"
+
+
+def improvements_markdown(found: list[Improvement]) -> str:
+    """One line per task and pair: P(REPLAY > PPO) = p [low, high]."""
+    if not found:
+        return ""
+    lines = ["", "Probability of improvement:", ""]
+    for imp in found:
+        lines.append(f"- {imp.task}: {imp.label} = {imp.probability:.2f} [{imp.low:.2f}, {imp.high:.2f}] "
+                     f"({imp.agent}: {imp.runs[0]} runs, {imp.baseline}: {imp.runs[1]} runs)")
+    lines += ["", "The chance that a random run of the first agent ends higher than a random run of the second "
+              f"(ties count half), with a {CONFIDENCE:.0%} stratified-bootstrap CI over runs (rliable, "
+              f"{BOOTSTRAP_RESAMPLES} resamples)."]
+    return "\n".join(lines) + "\n"
+
+
+def improvements_csv(found: list[Improvement]) -> str:
+    header = ["task", "agent", "baseline", "label", "agent_runs", "baseline_runs", "probability", "ci_low", "ci_high"]
+    return _csv_text(header, [[i.task, i.agent, i.baseline, i.label, i.runs[0], i.runs[1], repr(i.probability),
+                               repr(i.low), repr(i.high)] for i in found])
 
 
 def final_table_csv(summaries: list[Summary], final_fraction: float) -> str:
@@ -561,22 +628,69 @@ def plot_curves(
     return written
 
 
+def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path]:
+    """One panel per arena task where every agent has >= MIN_RUNS_FOR_PROFILES runs: the fraction
+    of runs whose final success rate exceeds tau, with rliable's 95% bootstrap bands. -> files."""
+    tasks: dict[str, list[Summary]] = {}
+    for s in summaries:
+        if s.env_kind == "arena":
+            tasks.setdefault(s.task, []).append(s)
+    tasks = {t: group for t, group in tasks.items() if all(len(s.finals) >= MIN_RUNS_FOR_PROFILES for s in group)}
+    if not tasks:
+        return []
+    from rliable import library as rly
+
+    plt = _paper_style()
+    taus = np.linspace(0.0, 1.0, 101)
+    order = sorted(tasks, key=_task_rank)
+    colors = _agent_colors(sorted({s.agent for group in tasks.values() for s in group}))
+    fig, axes = plt.subplots(1, len(order), figsize=(3.6 * len(order), 3.0), squeeze=False)
+    for ax, task in zip(axes[0], order):
+        scores = {s.agent: s.finals.reshape(-1, 1).astype(float) for s in tasks[task]}
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            profiles, bands = rly.create_performance_profile(scores, taus, reps=2000)
+        for agent in scores:
+            ax.plot(taus, profiles[agent], color=colors[agent], label=f"{agent} ({len(scores[agent])} runs)")
+            ax.fill_between(taus, bands[agent][0], bands[agent][1], color=colors[agent], alpha=0.2, lw=0)
+        ax.set_title(task)
+        ax.set_xlabel(r"final success rate $\tau$")
+        ax.set_ylim(0, 1.02)
+    axes[0][0].set_ylabel(r"fraction of runs with final $> \tau$")
+    axes[0][-1].legend(loc="upper right", fontsize="small")
+    fig.tight_layout()
+    written = []
+    for ext in ("png", "svg"):
+        path = stem.with_suffix(f".{ext}")
+        _atomic_savefig(fig, path)
+        written.append(path)
+    plt.close(fig)
+    return written
+
+
 # --------------------------------------------------------------------------- the two reports
 
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
                 grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
-    """Curves (curves.png/.svg) and tables (final.md, final.csv, runs.csv) in `out`."""
+    """Curves (curves.png/.svg), tables (final.md, final.csv, runs.csv), and where the runs allow,
+    the probability of improvement (in final.md, improvement.csv) and performance profiles
+    (profiles.png/.svg) in `out`."""
     out = Path(out)
     runs = load_runs(run_dirs)
     groups = group_runs(runs)
     summaries = [summarize(task, agent, members, final_fraction) for (task, agent), members in groups.items()]
+    found = improvements(summaries)
     written = plot_curves(groups, out / "curves", smooth_window, grid_points)
-    for name, text in (
-        ("final.md", final_table_markdown(summaries, final_fraction)),
+    written += plot_performance_profiles(summaries, out / "profiles")
+    outputs = [
+        ("final.md", final_table_markdown(summaries, final_fraction) + improvements_markdown(found)),
         ("final.csv", final_table_csv(summaries, final_fraction)),
         ("runs.csv", runs_table_csv(groups, final_fraction)),
-    ):
+    ]
+    if found:
+        outputs.append(("improvement.csv", improvements_csv(found)))
+    for name, text in outputs:
         _atomic_write_text(out / name, text)
         written.append(out / name)
     return written

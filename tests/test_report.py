@@ -184,3 +184,41 @@ def test_runs_without_a_finished_episode_are_skipped_with_a_note(tmp_path, capsy
     assert "skipping" in capsys.readouterr().err
     rows = read_csv(tmp_path / "out" / "final.csv")
     assert len(rows) == 1 and int(rows[0]["seeds"]) == 1
+
+
+def test_report_gives_p_replay_over_ppo_with_its_ci_and_performance_profiles(tmp_path, capsys):
+    """rliable's probability of improvement from the runs' finals: of the 9 (REPLAY, PPO) pairs
+    REPLAY wins 5 and ties 1, so P = 5.5 / 9; profiles are drawn for the task with 3 runs an agent."""
+    steps = np.arange(1, 11) * 1000
+    finals = {"sipp_replay": [0.2, 0.5, 0.9], "ppo": [0.1, 0.5, 0.6]}
+    for agent, values in finals.items():
+        for seed, final in enumerate(values):
+            make_run(tmp_path / "runs", f"goal_{agent}_{seed}", "goal", agent, seed, steps, [final] * 10)
+    for agent in finals:  # two seeds each: a probability of improvement, but no profile panel
+        for seed in range(2):
+            make_run(tmp_path / "runs", f"tunnel_{agent}_{seed}", "goal_tunnel", agent, seed, steps,
+                     [0.3 + 0.1 * seed] * 10)
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    rows = {r["task"]: r for r in read_csv(out / "improvement.csv")}
+    goal = rows["goal"]
+    assert goal["label"] == "P(REPLAY > PPO)" and (goal["agent_runs"], goal["baseline_runs"]) == ("3", "3")
+    assert float(goal["probability"]) == pytest.approx(5.5 / 9)
+    assert 0.0 <= float(goal["ci_low"]) <= float(goal["probability"]) <= float(goal["ci_high"]) <= 1.0
+    assert float(goal["ci_low"]) < float(goal["ci_high"])
+    assert float(rows["goal_tunnel"]["probability"]) == pytest.approx(0.5)  # identical runs: a coin flip
+    assert f"goal: P(REPLAY > PPO) = 0.61 [{float(goal['ci_low']):.2f}, {float(goal['ci_high']):.2f}]" in printed
+    assert (out / "profiles.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "goal_tunnel" not in (out / "profiles.svg").read_text()
+
+
+def test_no_probability_of_improvement_or_profiles_without_both_agents(tmp_path, capsys):
+    steps = np.arange(1, 11) * 1000
+    for seed in range(3):
+        make_run(tmp_path / "runs", f"goal_{seed}", "goal", "sipp_replay", seed, steps, [0.5] * 10)
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    assert "P(REPLAY > PPO)" not in capsys.readouterr().out
+    assert not (out / "improvement.csv").exists()
+    assert (out / "profiles.png").exists()  # one agent with 3 runs still has a profile

@@ -1,7 +1,8 @@
 """The learning half: Nature-CNN PPO with SIPP's REPLAY and RND as options.
 
 Modules: ``networks`` (actor-critic), ``storage`` (rollout batch), ``ppo``
-(the algorithm), ``imitation`` (REPLAY's buffer and playback), ``slots``
+(the algorithm), ``replay`` (REPLAY: the draw, and the one object PPO asks),
+``imitation`` (REPLAY's buffer, recorder and playback), ``slots``
 (pausable envs), ``rnd``, ``config`` (presets), ``checkpoint``.
 This package's top level imports nothing heavy.
 """
