@@ -54,12 +54,15 @@ def test_segment_draw_replays_about_epsilon_of_the_steps_whatever_the_lengths(de
 
 
 def test_episode_draw_lets_the_share_collapse_for_short_demos():
-    """The ablation's known flaw (DESIGN.md): 3-step demos against 40-step live episodes give a
-    share of about (0.3/0.7 x 3) / (0.3/0.7 x 3 + 40) = 3%, not 30%."""
-    ppo = _ppo_with_demos([_demo(1, 3)], num_envs=20, seed=0,
-                          **{"ppo.n_steps": 8, "replay.prob": 0.3, "replay.draw": "episode"})
-    share = np.mean([ppo.collect()["replay_fraction"] for _ in range(10)])
-    assert share < 0.1
+    """The ablation's known flaw (DESIGN.md): at epsilon 0.3, 3-step demos against 20-step live
+    episodes give about (0.3/0.7 x 3) / (0.3/0.7 x 3 + 20) = 6% of the steps, 300-step demos most."""
+    shares = {}
+    for length in (3, 300):
+        ppo = _ppo_with_demos([_demo(1, length)], num_envs=20, seed=0, live_length=20,
+                              **{"ppo.n_steps": 10, "replay.prob": 0.3, "replay.draw": "episode"})
+        shares[length] = np.mean([ppo.collect()["replay_fraction"] for _ in range(12)])
+    assert 0.0 < shares[3] < 0.15
+    assert shares[300] > 0.3
 
 
 def test_replayed_segments_equal_the_stored_episodes_across_boundaries_and_padding():

@@ -148,6 +148,26 @@ def test_resume_with_more_steps_trains_the_run_longer(tmp_path):
     assert first["live_steps"] == 128  # the old budget's final model is still there
 
 
+def test_a_run_from_before_replay_draw_resumes_with_the_episode_draw(tmp_path):
+    """Run directories written before replay.draw existed hold no such field, in config.yaml nor
+    in the checkpoint: they resume (with the episode draw they were trained with)."""
+    run_dir = tmp_path / "old"
+    result = _train(*TINY, "--agent", "sipp_replay", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+    config = yaml.safe_load((run_dir / "config.yaml").read_text())
+    del config["agent"]["replay"]["draw"]
+    (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    latest = run_dir / "checkpoints" / "latest.pt"
+    state = torch.load(latest, weights_only=True)
+    del state["config"]["agent"]["replay"]["draw"]
+    assert "buffer" in state["ppo"]
+    torch.save(state, latest)
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert [int(r["live_steps"]) for r in _rows(run_dir)] == [128, 256]
+    assert "draw" not in yaml.safe_load((run_dir / "config.yaml").read_text())["agent"]["replay"]
+
+
 def test_resume_refuses_a_new_budget_when_the_learning_rate_anneals(tmp_path):
     run_dir = tmp_path / "annealed"
     config = resolve_config("ppo", "arena", "goal", 0, total_steps=128, num_envs=2, sets=["ppo.anneal_lr=true"])

@@ -136,7 +136,13 @@ class EpisodeRecorder:
     Frames are written straight into one growing uint8 array that the
     recorder reuses from episode to episode (one copy per frame, the
     unavoidable one); ``finish`` hands out a view of it, valid until the next
-    ``start``, and the buffer copies the few episodes it keeps."""
+    ``start``, and the buffer copies the few episodes it keeps. An array grown
+    past ``KEEP_FRAMES`` (an arena episode is 1001 frames) is let go at the
+    next start, so a long Atari episode does not pin its memory in every slot.
+    """
+
+    FIRST_FRAMES = 256
+    KEEP_FRAMES = 1024
 
     def __init__(self):
         self._frames: np.ndarray | None = None
@@ -147,8 +153,9 @@ class EpisodeRecorder:
     def start(self, obs: np.ndarray) -> None:
         """Begin an episode at its first observation (a stack; its newest frame is kept)."""
         frame = obs[-1]
-        if self._frames is None or self._frames.shape[1:] != frame.shape or self._frames.dtype != frame.dtype:
-            self._frames = np.empty((256,) + frame.shape, frame.dtype)
+        if (self._frames is None or len(self._frames) > self.KEEP_FRAMES
+                or self._frames.shape[1:] != frame.shape or self._frames.dtype != frame.dtype):
+            self._frames = np.empty((self.FIRST_FRAMES,) + frame.shape, frame.dtype)
         self._frames[0] = frame
         self.length = 1
         self.actions, self.rewards = [], []
