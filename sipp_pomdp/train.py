@@ -31,6 +31,7 @@ BASE_COLUMNS = [
     "live_steps", "replayed_steps", "iteration", "episodes", "new_episodes", "success_rate", "episode_return",
     "episode_length", "sps", "replay_fraction", "buffer_size", "buffer_min_return", "lr", "loss", "policy_loss",
     "value_loss", "entropy", "approx_kl", "clip_fraction", "grad_norm", "explained_variance", "wall_time",
+    "replay_logp", "replay_match",
 ]
 RND_COLUMNS = ["intrinsic_reward", "value_loss_int", "rnd_loss"]
 DEFAULT_AGENT = "sipp_replay"
@@ -410,6 +411,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     finished, row = [], {}
     interval_start, interval_steps, interval_wall = time.perf_counter(), 0, 0.0
     replay_fractions = []
+    replayed = {"steps": 0, "logp": 0.0, "match": 0}  # this interval's replayed steps, for imitation diagnostics
     try:
         while ppo.live_steps < total:
             lr = ppo_cfg["lr"] * (max(0.0, 1.0 - ppo.live_steps / total) if ppo_cfg["anneal_lr"] else 1.0)
@@ -421,6 +423,9 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
 
             finished += rollout["finished"]
             replay_fractions.append(rollout["replay_fraction"])
+            replayed["steps"] += rollout["replayed_steps"]
+            replayed["logp"] += rollout["replay_logp_sum"]
+            replayed["match"] += rollout["replay_match_sum"]
             interval_steps += rollout["live_steps"]
             bar.update(min(ppo.live_steps, total) - bar.n)
             if ppo.iteration % tcfg["log_every"] and ppo.live_steps < total:
@@ -438,6 +443,10 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
                 "episode_length": float(np.mean([e["length"] for e in finished])) if finished else None,
                 "sps": interval_steps / interval_wall if interval_wall > 0 else None,
                 "replay_fraction": float(np.mean(replay_fractions)),
+                # mean log-probability of the replayed actions under the policy that collected them, and the
+                # share of them it would have chosen greedily: is REPLAY being imitated?
+                "replay_logp": replayed["logp"] / replayed["steps"] if replayed["steps"] else None,
+                "replay_match": replayed["match"] / replayed["steps"] if replayed["steps"] else None,
                 "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
                 "lr": lr, "wall_time": wall_time,
                 **{k: losses[k] for k in columns if k in losses},
@@ -449,6 +458,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
                             else f"{row['success_rate']:.2f}",
                             buffer=f"{len(buffer_returns)}/{ppo.buffer.capacity}" if ppo.buffer is not None else "-")
             finished, replay_fractions, interval_steps = [], [], 0
+            replayed = {"steps": 0, "logp": 0.0, "match": 0}
             if ppo.live_steps >= next_checkpoint or ppo.live_steps >= total:
                 _checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=True)
                 next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]

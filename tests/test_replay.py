@@ -153,3 +153,21 @@ def test_the_default_draw_is_segment_and_a_config_from_before_it_resumes_with_ep
         _agent_config(**{"replay.draw": "rollout"})
     with pytest.raises(ConfigError, match="rollout segment"):
         _agent_config(**{"replay.prob": 1.0})
+
+
+def test_collect_reports_how_well_the_policy_imitates_the_replayed_actions():
+    """replay_logp_sum / replay_match_sum (metrics.csv's replay_logp and replay_match): the
+    log-probabilities the collecting policy gave the replayed actions, and how many it would
+    have chosen greedily; measured before replay.logp=zero overwrites the stored ones."""
+    for logp_mode in ("current", "zero"):
+        ppo = _ppo_with_demos([_demo(1, 30)], num_envs=6, seed=3,
+                              **{"ppo.n_steps": 8, "replay.prob": 0.5, "replay.logp": logp_mode})
+        stats = ppo.collect()
+        replayed = ppo.storage.replayed
+        assert stats["replayed_steps"] == int(replayed.sum()) > 0
+        logits = ppo.model(ppo.storage.obs[replayed])[0]
+        expected = torch.distributions.Categorical(logits=logits).log_prob(ppo.storage.actions[replayed])
+        assert stats["replay_logp_sum"] == pytest.approx(float(expected.sum()), rel=1e-4)
+        assert stats["replay_logp_sum"] < 0  # an untrained policy is near uniform over 9 actions
+        match = int((logits.argmax(dim=1) == ppo.storage.actions[replayed]).sum())
+        assert stats["replay_match_sum"] == match

@@ -265,6 +265,7 @@ class PPO:
         zero_logp = self.replay is not None and self.replay.zero_logp
         finished = []  # live episodes that ended in this rollout
         live_before, replayed_before = self.live_steps, self.replayed_steps
+        replay_logp, replay_match = 0.0, 0  # how well the policy already imitates the replayed actions
         if self.replay is not None:
             self.replay.begin_rollout()
         for t in range(s.n_steps):
@@ -278,6 +279,10 @@ class PPO:
                 actions[torch.from_numpy(idx).to(actions.device)] = torch.tensor(
                     [self.replay.action(i) for i in idx], device=actions.device)
             logp = dist.log_prob(actions)
+            if replaying.any():
+                mask = torch.from_numpy(replaying).to(logp.device)
+                replay_logp += float(logp[mask].sum())
+                replay_match += int((logits.argmax(dim=1) == actions)[mask].sum())
             if zero_logp and replaying.any():  # PPO+D: the demonstrator's action had probability 1
                 logp[torch.from_numpy(replaying).to(logp.device)] = 0.0
             s.actions[t], s.logprobs[t], s.values[t] = actions.cpu(), logp.cpu(), value.cpu()
@@ -328,7 +333,8 @@ class PPO:
             stats["intrinsic_reward"] = self._intrinsic_rewards()
         replayed = self.replayed_steps - replayed_before
         stats.update(live_steps=self.live_steps - live_before, replayed_steps=replayed,
-                     replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished)
+                     replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished,
+                     replay_logp_sum=replay_logp, replay_match_sum=replay_match)
         return stats
 
     def _finish_live_episode(self, i: int, step) -> dict:
