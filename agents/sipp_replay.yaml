@@ -9,7 +9,8 @@ total_steps: 2000000      # live env steps to train for: the budget and every cu
 num_envs: 8               # env slots collected side by side (ours: one per ~50 steps/s of CPU rendering)
 
 env:                      # arena env settings (an Atari game uses the fixed Machado et al. protocol instead)
-  frame_skip: 2           # physics steps per agent step (paper)
+  decision_period: 3      # physics frames (0.02 s) per Animal-AI step (Animal-AI's default)
+  frame_skip: 2           # Animal-AI steps per agent step (paper): 6 frames = 0.12 s
   max_steps: 1000         # agent steps before an episode is cut (paper)
   reward: binary          # binary: 1 for reaching the goal, else 0 (paper); animalai: Animal-AI's own rewards
   quality: fast           # renderer settings: fast for training, high for figures

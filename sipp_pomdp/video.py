@@ -43,7 +43,7 @@ DEFAULT_ARENA_FPS = 25
 DEFAULT_ATARI_FPS = 30  # two times real time at frame-skip 4 (60 Hz / 4 = 15 agent steps/s)
 DEFAULT_ARENA_SCALE = 4  # 84 -> 336 pixels
 DEFAULT_ATARI_SCALE = 3  # 210x160 -> 630x480 pixels
-ENV_KWARGS = ("frame_skip", "size", "reward", "max_steps", "quality")  # config env keys make_env takes
+ENV_KWARGS = ("frame_skip", "decision_period", "size", "reward", "max_steps", "quality")  # config env keys make_env takes
 
 
 # --------------------------------------------------------------------------- frame composition

@@ -127,18 +127,20 @@ def test_info_and_views():
     assert env.render_first_person(128).shape == (128, 128, 3)
 
 
-def test_light_box_is_pushed_heavy_box_barely():
+def test_light_box_is_pushed_faster_than_heavy_box():
+    # Animal-AI's masses (agent 100, LightBlock 220, HeavyBlock 420) against the agent's 60 u/s^2
+    # push: both yield; over 5 steps (0.6 s) the light block goes about 2.6 units, the heavy about 1.5.
     moved = {}
     for name in ("LightBlock", "HeavyBlock"):
-        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 13, size=(2, 1, 2))))
+        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 12.5, size=(2, 1, 4))))
         env.reset(seed=0)
         start = env.data.xpos[body_of(env, name)].copy()
-        for _ in range(30):
+        for _ in range(5):
             env.step(FORWARD)
         moved[name] = np.linalg.norm(env.data.xpos[body_of(env, name)] - start)
         env.close()
-    assert moved["LightBlock"] > 3.0, moved
-    assert moved["HeavyBlock"] < 0.6 * moved["LightBlock"], moved
+    assert moved["LightBlock"] > 1.5, moved
+    assert 0.2 * moved["LightBlock"] < moved["HeavyBlock"] < 0.8 * moved["LightBlock"], moved
 
 
 def test_vector_env_stacks_four_frames():
@@ -160,13 +162,21 @@ def test_make_env_by_task_and_by_path(tmp_path):
 
 
 def test_blackout_frames_are_dark_and_the_light_returns():
-    assert [is_dark(f, (4, 8)) for f in (3, 4, 7, 8)] == [False, True, True, False]
-    assert [is_dark(f, (-4,)) for f in (3, 4, 7, 8)] == [False, True, True, False]
-    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[4, 8]"),
-                   frame_skip=2)
+    # Blackout values count Animal-AI steps: the light switches at frame value x decision period
+    # (Lights.cs LightStatus: step == _nextFrameSwitch * agentDecisionInterval).
+    assert [is_dark(f, (4, 8), 1) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    assert [is_dark(f, (-4,), 1) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    assert [is_dark(f, (25, 30), 3) for f in (74, 75, 89, 90)] == [False, True, True, False]
+    assert [is_dark(f, (-20,), 3) for f in (59, 60, 119, 120, 180)] == [False, True, True, False, True]
+    # Agent steps of 6 frames: [25, 30] is dark from frame 75 to 90, after agent steps 13 and 14 (78, 84).
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[25, 30]"))
     obs, _ = env.reset(seed=0)
-    frames = [obs] + [env.step(0)[0] for _ in range(5)]  # frames 0, 2, 4, 6, 8, 10
-    assert [bool(f.max() == 0) for f in frames] == [False, False, True, True, False, False]
+    frames = [obs] + [env.step(0)[0] for _ in range(16)]  # frames 0, 6, ..., 96
+    assert [k for k, f in enumerate(frames) if f.max() == 0] == [13, 14]
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[-20]"))
+    obs, _ = env.reset(seed=0)
+    frames = [obs] + [env.step(0)[0] for _ in range(40)]  # dark over frames 60-119 and 180-239
+    assert [k for k, f in enumerate(frames) if f.max() == 0] == list(range(10, 20)) + list(range(30, 40))
 
 
 def test_animalai_reward_and_pass_mark():

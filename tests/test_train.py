@@ -42,7 +42,7 @@ def short_run(tmp_path_factory) -> Path:
 
 def test_short_train_on_goal_writes_every_artifact(short_run):
     config = yaml.safe_load((short_run / "config.yaml").read_text())
-    assert config["env"] == {"kind": "arena", "name": "goal", "frame_skip": 2, "max_steps": 1000,
+    assert config["env"] == {"kind": "arena", "name": "goal", "decision_period": 3, "frame_skip": 2, "max_steps": 1000,
                              "reward": "binary", "quality": "fast", "frame_stack": 4}
     assert config["agent"]["name"] == "sipp_replay" and config["agent"]["replay"]["enabled"] is True
     assert config["agent"]["ppo"]["n_steps"] == 64 and config["total_steps"] == 256 and config["num_envs"] == 2
@@ -186,6 +186,9 @@ def test_paper_values_and_task_overrides():
     assert (ppo["epochs"], ppo["minibatches"], ppo["clip"], ppo["value_clip"]) == (4, 7, 0.15, 0.15)
     assert (replay["buffer_size"], replay["prob"], replay["threshold"]) == (10, 0.3, 0.0)
     assert config["env"]["max_steps"] == 1000 and config["env"]["frame_skip"] == 2
+    assert config["env"]["decision_period"] == 3  # one agent step = 2 Animal-AI steps of 3 frames
+    env = resolve_config("ppo", "arena", "goal", 0, sets=["env.frame_skip=1", "env.decision_period=1"])["env"]
+    assert (env["frame_skip"], env["decision_period"]) == (1, 1)
     assert config["total_steps"] == 2_000_000
     assert resolve_config("sipp_replay", "arena", "goal", 0)["total_steps"] == 1_000_000  # override
 

@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 
 EVAL_SEED_BASE = 2**31
-ARENA_KWARGS = ("frame_skip", "max_steps", "reward", "quality", "arena_index", "lenient")
+ARENA_KWARGS = ("frame_skip", "decision_period", "max_steps", "reward", "quality", "arena_index", "lenient")
 
 
 def make_env(env_config: dict, render_mode: str | None = None):

@@ -31,9 +31,11 @@ TUNNEL_SEGMENTS = 20
 TUNNEL_THICKNESS = 0.2
 TUNNEL_OPEN_FLOOR_DEG = 30.0  # segments within this angle of the bottom are left out: the floor is the arena's
 
-# Densities (kg per unit volume): light blocks go where the agent pushes them,
-# heavy ones barely yield (the agent's force limit is AGENT_FORCE in world.py).
-DENSITY = {"LightBlock": 0.3, "HeavyBlock": 2.0, "UBlock": 0.3, "LBlock": 0.3, "JBlock": 0.3, "HollowBox": 0.3}
+# Movable blocks weigh what their Animal-AI prefab's Rigidbody says, whatever their size
+# (Kinds-of-Intelligence-CFI/animal-ai-unity, Assets/Prefabs/Moveable/<type>.prefab, m_Mass;
+# LightBlock.prefab: m_Mass 220, m_Drag 0). The mass is spread over a body's boxes by volume.
+MASS = {"LightBlock": 220.0, "HeavyBlock": 420.0, "UBlock": 180.0, "LBlock": 180.0, "JBlock": 180.0,
+        "HollowBox": 500.0}
 BLOCK_FRICTION = [0.4, 0.005, 0.0001]
 
 BOUNCE_SPEED = 4.0  # units per second, along the goal's facing direction
@@ -143,15 +145,17 @@ def build_block(world, spec, obj: Placed, name: str):
     w, h, d = obj.size
     body = _movable_body(world, obj, name)
     rgba = BLOCK_RGBA.get(obj.type, _rgba(obj))
-    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), rgba, density=DENSITY[obj.type], friction=BLOCK_FRICTION)
+    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), rgba, density=MASS[obj.type] / (w * h * d),
+         friction=BLOCK_FRICTION)
     return body
 
 
 def _boxes_body(world, obj: Placed, name: str, parts):
     """A movable body made of boxes given as (centre, half extents) in its local frame."""
     body = _movable_body(world, obj, name)
+    volume = sum(8 * hx * hy * hz for _, (hx, hy, hz) in parts)
     for centre, half in parts:
-        _box(body, half, centre, _rgba(obj), density=DENSITY[obj.type], friction=BLOCK_FRICTION)
+        _box(body, half, centre, _rgba(obj), density=MASS[obj.type] / volume, friction=BLOCK_FRICTION)
     return body
 
 

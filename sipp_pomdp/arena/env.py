@@ -1,7 +1,11 @@
 """The arena as a Gymnasium environment: first-person 84x84 RGB, Discrete(9).
 
-Each agent step repeats the action for ``frame_skip`` frames of physics (no
-rendering in between, no Python per physics substep) and renders one frame.
+Time as Animal-AI's: a physics frame is 0.02 s; its Python side steps the game
+in decisions of ``decision_period`` frames (3, AAI3EnvironmentManager.cs
+defaultDecisionPeriod); an agent step repeats the action for ``frame_skip``
+such decisions (2, the SIPP paper's frame-skip, read as a wrapper over
+Animal-AI steps): 6 frames = 0.12 s. Only the last frame is rendered, and no
+Python runs per physics substep.
 Reward ``binary`` (the SIPP tasks): 1 for reaching a good goal, else 0.
 Reward ``animalai``: Animal-AI's scoring (ARENAS.md). ``info`` always holds
 ``success``, ``agent_pos`` and ``goal_pos`` (in the arena file's coordinates:
@@ -21,13 +25,13 @@ from gymnasium import spaces
 
 from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
 from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
-from sipp_pomdp.arena.world import (
-    AGENT_RADIUS, AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS, World, build_world, initial_yaw,
-)
+from sipp_pomdp.arena.world import AGENT_RADIUS, World, build_world, initial_yaw
 
 # Discrete(9) = [none, forward, backward] x [none, right, left], flattened row-major.
 MOVES = (0.0, 1.0, -1.0)
 TURNS = (0.0, -1.0, 1.0)  # right = clockwise from above = negative yaw
+DECISION_PERIOD = 3  # physics frames per Animal-AI step (AAI3EnvironmentManager.cs: defaultDecisionPeriod = 3)
+FRAME_SKIP = 2  # Animal-AI steps per agent step (the SIPP paper's frame-skip 2)
 REWARD_MODES = ("binary", "animalai")
 QUALITIES = ("fast", "high")
 EAT_MARGIN = 0.05
@@ -40,14 +44,18 @@ def action_meaning(action: int) -> str:
     return "+".join(p for p in (move, turn) if p) or "noop"
 
 
-def is_dark(frame: int, blackouts: tuple[int, ...]) -> bool:
-    """Animal-AI blackouts: listed frames toggle the light; [-N] toggles every N frames."""
+def is_dark(frame: int, blackouts: tuple[int, ...], decision_period: int = DECISION_PERIOD) -> bool:
+    """Animal-AI blackouts at physics ``frame``: listed values toggle the light; [-N] every N.
+
+    Values count Animal-AI steps: Lights.cs LightsSwitch.LightStatus(step, agentDecisionInterval)
+    switches when the frame count equals value x decision period.
+    """
     if not blackouts:
         return False
     if blackouts[0] < 0:
-        period = -blackouts[0]
+        period = -blackouts[0] * decision_period
         return (frame // period) % 2 == 1
-    return sum(1 for b in blackouts if b <= frame) % 2 == 1
+    return sum(1 for b in blackouts if b * decision_period <= frame) % 2 == 1
 
 
 class ArenaEnv(gymnasium.Env):
@@ -58,7 +66,8 @@ class ArenaEnv(gymnasium.Env):
         arena: str | Path | ArenaConfig,
         *,
         reward: str = "binary",
-        frame_skip: int = 2,
+        frame_skip: int = FRAME_SKIP,
+        decision_period: int = DECISION_PERIOD,
         max_steps: int | None = None,
         size: int = 84,
         quality: str = "fast",
@@ -76,8 +85,8 @@ class ArenaEnv(gymnasium.Env):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         if render_view not in ("first_person", "overhead"):
             raise ValueError(f"render_view must be 'first_person' or 'overhead', got {render_view!r}")
-        if frame_skip < 1 or size < 8:
-            raise ValueError("frame_skip must be >= 1 and size >= 8")
+        if frame_skip < 1 or decision_period < 1 or size < 8:
+            raise ValueError("frame_skip and decision_period must be >= 1 and size >= 8")
         if isinstance(arena, ArenaConfig):
             self.config = arena
         else:
@@ -88,6 +97,8 @@ class ArenaEnv(gymnasium.Env):
             raise ValueError(f"arena_index {arena_index} out of range: the file has {len(self.config.arenas)} arenas")
         self.reward_mode = reward
         self.frame_skip = frame_skip
+        self.decision_period = decision_period
+        self.frames_per_step = frame_skip * decision_period
         self.max_steps = max_steps
         self.size = size
         self.quality = quality
@@ -159,16 +170,11 @@ class ArenaEnv(gymnasium.Env):
         if not 0 <= action < 9:
             raise ValueError(f"action must be in 0..8, got {action}")
         move, turn = MOVES[action // 3], TURNS[action % 3]
-        model, data = self.world.model, self.data
-        yaw_adr = self.world.agent_qpos[3]
+        world, data = self.world, self.data
         terminated = False
         score_before = self._score
-        for _ in range(self.frame_skip):
-            yaw = data.qpos[yaw_adr]
-            data.ctrl[0] = move * AGENT_SPEED * math.cos(yaw)
-            data.ctrl[1] = move * AGENT_SPEED * math.sin(yaw)
-            data.ctrl[2] = turn * AGENT_TURN_RATE
-            mujoco.mj_step(model, data, nstep=FRAME_SUBSTEPS)
+        for _ in range(self.frames_per_step):
+            world.step_frame(data, move, turn)
             self._frame += 1
             terminated = self._touch_goals_and_zones()
             if terminated:
@@ -219,7 +225,7 @@ class ArenaEnv(gymnasium.Env):
                     self._score -= 1.0
                     return True
                 # HotZone: a small cost for each frame inside it
-                self._score -= (10.0 / self._time_limit if self._time_limit else 0.01) / self.frame_skip
+                self._score -= (10.0 / self._time_limit if self._time_limit else 0.01) / self.frames_per_step
         return False
 
     def _hide_goal(self, goal) -> None:
@@ -237,7 +243,7 @@ class ArenaEnv(gymnasium.Env):
     # ------------------------------------------------------------------ views
 
     def _observe(self) -> np.ndarray:
-        if is_dark(self._frame, self._arena.blackouts):
+        if is_dark(self._frame, self._arena.blackouts, self.decision_period):
             return np.zeros(self.observation_space.shape, dtype=np.uint8)
         return self._renderer.render(self.data, self.world.eye_camera, self.size, self.size, eye=True)
 
@@ -272,6 +278,12 @@ class ArenaEnv(gymnasium.Env):
         """The agent's centre in arena coordinates (x, y up, z)."""
         p = self.data.xpos[self.world.agent_body]
         return np.array([p[0], p[2] - AGENT_RADIUS, p[1]])
+
+    @property
+    def agent_velocity(self) -> np.ndarray:
+        """The agent's velocity in arena coordinates (x, y up, z), units per second."""
+        v = self.data.qvel[self.world.agent_velocity]
+        return np.array([v[0], v[2], v[1]])
 
     @property
     def agent_rotation(self) -> float:

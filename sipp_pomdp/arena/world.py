@@ -20,17 +20,42 @@ from sipp_pomdp.arena.layout import ARENA_SIZE, Placed, goal_diameter
 from sipp_pomdp.arena import look
 
 TIMESTEP = 0.005  # physics seconds per mj_step
-FRAME_SUBSTEPS = 4  # mj_step calls per frame: one frame is 0.02 s (Unity's fixed update)
-AGENT_RADIUS = 0.5
-AGENT_MASS = 1.0
-AGENT_SPEED = 10.0  # units per second when moving forward
-AGENT_TURN_RATE = math.radians(300.0)  # radians per second
-AGENT_KV = 15.0  # velocity-servo gain (N per unit/s); with the force limit it makes heavy loads slow to accelerate
-AGENT_FORCE = 60.0  # the agent's force limit (N)
+FRAME_SUBSTEPS = 4  # mj_step calls per frame
+FRAME_SECONDS = TIMESTEP * FRAME_SUBSTEPS  # 0.02 s: Unity's default fixedDeltaTime, one Animal-AI physics frame
+
+# The agent, as Animal-AI's TrainingAgent (Kinds-of-Intelligence-CFI/animal-ai-unity,
+# Assets/Scripts/TrainingAgent.cs, MoveAgent) with the values of its prefab
+# (Assets/Prefabs/AAI3Agent.prefab: the Agent's SphereCollider, Rigidbody and TrainingAgent fields).
+AGENT_RADIUS = 0.5  # AAI3Agent.prefab SphereCollider m_Radius: 0.5
+AGENT_MASS = 100.0  # AAI3Agent.prefab Rigidbody m_Mass: 100 (m_Constraints: 112 = rotation frozen)
+AGENT_DRAG = 1.2  # AAI3Agent.prefab Rigidbody m_Drag: 1.2
+AGENT_SPEED = 30.0  # AAI3Agent.prefab TrainingAgent speed: 30 (the script's default, 25, is overridden)
+# MoveAgent: AddForce(dir * speed * 100 * fixedDeltaTime, ForceMode.Acceleration): 60 u/s^2 while grounded.
+AGENT_ACCELERATION = AGENT_SPEED * 100.0 * FRAME_SECONDS
+QUICK_STOP_RATIO = 0.9  # TrainingAgent quickStopRatio: the no-move action multiplies the velocity by it each frame
+AGENT_ROTATION_SPEED = 100.0  # TrainingAgent rotationSpeed: transform.Rotate(up, fixedDeltaTime * 100) = 2 deg a frame
+AGENT_TURN_PER_FRAME = math.radians(AGENT_ROTATION_SPEED * FRAME_SECONDS)
+# Drag as PhysX applies it (our reading): once per 0.02 s frame, after the forces, v *= 1 - drag * dt
+# (0.976). MuJoCo's Euler integrator applies joint damping implicitly, v *= 1 / (1 + h b / m) per
+# substep, so the damping b below gives exactly 0.976 per frame of 4 substeps.
+DRAG_PER_FRAME = 1.0 - AGENT_DRAG * FRAME_SECONDS
+_DRAG_PER_SUBSTEP = DRAG_PER_FRAME ** (1.0 / FRAME_SUBSTEPS)
+AGENT_DAMPING = AGENT_MASS * (1.0 / _DRAG_PER_SUBSTEP - 1.0) / TIMESTEP
+# ForceMode.Acceleration adds acceleration x dt to the velocity in the frame's solve: the env adds
+# that velocity change at once before the frame's substeps, so velocity after each frame is PhysX's
+# v' = (v + a dt)(1 - drag dt), and positions lead PhysX's end-of-frame step by under 1%.
+AGENT_DV_PER_FRAME = AGENT_ACCELERATION * FRAME_SECONDS  # 1.2 u/s
+GROUNDED_SITE_OFFSET = 0.3  # a touch site under the ball's centre: contacts on its lower ~70 degrees count
 FLOOR_FRICTION = 0.4
-EYE_HEIGHT = 0.2  # camera above the ball's centre
-EYE_FORWARD = 0.25
-FOVY = 60.0
+# The observation camera: AAI3Agent.prefab AgentCamMid, at the Agent's centre (m_LocalPosition 0, 0, 0),
+# "field of view: 100" with m_FOVAxisMode: 0 (vertical, as MuJoCo's fovy), "near clip plane: 0.01",
+# "far clip plane: 70".
+EYE_HEIGHT = 0.0  # camera above the ball's centre (0.5 above the floor)
+EYE_FORWARD = 0.0
+FOVY = 100.0
+NEAR_CLIP = 0.01
+FAR_CLIP = 70.0  # Unity's; see _configure for the far plane used
+OVERHEAD_FAR_CLIP = 120.0
 OUTER_WALL_HEIGHT = 10.0
 MAX_RENDER_SIZE = 1024  # largest offscreen image (overhead views for videos)
 
@@ -70,32 +95,54 @@ class World:
     zones: list[Zone]
     bounce: list[tuple[int, np.ndarray]] = field(default_factory=list)  # (qvel address, initial velocity)
     objects: list[Placed] = field(default_factory=list)
+    grounded_sensor: int = 0  # sensordata index of the agent's touch sensor
+    agent_yaw_adr: int = 0  # qpos index of the agent's yaw
+    agent_velocity: slice = field(default_factory=lambda: slice(0, 3))  # qvel indices of its linear velocity (the slide joints' dofs)
     eye_camera: int = 0
     overhead_camera: int = 1
+
+    def step_frame(self, data: mujoco.MjData, move: float, turn: float) -> None:
+        """One 0.02 s physics frame of TrainingAgent.MoveAgent with ``move``, ``turn`` in {-1, 0, 1}.
+
+        As MoveAgent: turn 2 degrees at once (rotation is frozen: no angular momentum); only while
+        grounded, push along the new heading (move +-1: a velocity change of acceleration x dt) or multiply the velocity by
+        quickStopRatio (move 0); then the frame's physics, where drag is the slide joints' damping.
+        """
+        yaw = data.qpos[self.agent_yaw_adr] + turn * AGENT_TURN_PER_FRAME
+        data.qpos[self.agent_yaw_adr] = yaw
+        if data.sensordata[self.grounded_sensor] > 0.0:
+            if move:
+                data.qvel[self.agent_velocity.start] += move * AGENT_DV_PER_FRAME * math.cos(yaw)
+                data.qvel[self.agent_velocity.start + 1] += move * AGENT_DV_PER_FRAME * math.sin(yaw)
+            else:
+                data.qvel[self.agent_velocity] *= QUICK_STOP_RATIO
+        mujoco.mj_step(self.model, data, nstep=FRAME_SUBSTEPS)
 
 
 def _add_agent(world_body, agent: Placed):
     x, y, z = agent.position
     body = world_body.add_body(name="agent", pos=[x, z, y + AGENT_RADIUS])
+    # Slide joints with Unity's drag as damping (all three axes: PhysX damps the whole linear velocity)
+    # and a hinge the env sets directly: rotation is frozen, turning is instant.
     for axis, jname in (([1, 0, 0], "agent_x"), ([0, 1, 0], "agent_y"), ([0, 0, 1], "agent_z")):
-        body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis)
+        body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, damping=AGENT_DAMPING)
     body.add_joint(name="agent_yaw", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
-    # Frictionless contact (condim 1, priority over everything): the agent glides,
-    # climbs ramps by its push alone, and the velocity servo does all the braking.
+    # Frictionless contact (condim 1, priority over everything): the agent glides, and drag and the
+    # no-move action's quick stop do all the braking, as in TrainingAgent (our reading: its collider
+    # has no physic material, and ARENAS.md's speeds leave floor friction out).
     body.add_geom(name="agent_ball", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[AGENT_RADIUS, 0, 0],
                   mass=AGENT_MASS, rgba=[0.25, 0.35, 0.8, 1], condim=1, priority=1, group=AGENT_GEOM_GROUP)
+    # TrainingAgent is grounded while a contact's normal points up (OnCollisionStay: normal.y > 0);
+    # a touch sensor on this site (the ball's lower cap) says the same without Python per contact.
+    body.add_site(name="agent_foot", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[AGENT_RADIUS, 0, 0],
+                  pos=[0, 0, -GROUNDED_SITE_OFFSET], group=HIDDEN_GEOM_GROUP)
     body.add_camera(name="eye", pos=[EYE_FORWARD, 0, EYE_HEIGHT], quat=_EYE_QUAT, fovy=FOVY)
     return body
 
 
-def _add_actuators(spec):
-    for joint, kv, force in (("agent_x", AGENT_KV, AGENT_FORCE), ("agent_y", AGENT_KV, AGENT_FORCE),
-                             ("agent_yaw", 5.0, 0.0)):
-        act = spec.add_actuator(name=f"move_{joint}", target=joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        act.set_to_velocity(kv=kv)
-        if force:
-            act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-            act.forcerange = [-force, force]
+def _add_grounded_sensor(spec):
+    spec.add_sensor(name="agent_grounded", type=mujoco.mjtSensor.mjSENS_TOUCH, objtype=mujoco.mjtObj.mjOBJ_SITE,
+                    objname="agent_foot")
 
 
 def _add_materials(spec, floor_texture: bool):
@@ -147,7 +194,10 @@ def _configure(spec, quality: str):
     vis = spec.visual
     vis.global_.offwidth = MAX_RENDER_SIZE
     vis.global_.offheight = MAX_RENDER_SIZE
-    vis.map.znear = 0.003  # times the model extent: ~0.1 units, inside the agent's ball
+    vis.map.znear = NEAR_CLIP / ARENA_SIZE  # clip planes are in units of the model extent (40)
+    # Unity's far clip (70) is past everything in a 40 x 40 arena (diagonal 57); MuJoCo has one far
+    # plane for all cameras and the overhead one, 60 up, needs more (at 80 it loses the floor).
+    vis.map.zfar = OVERHEAD_FAR_CLIP / ARENA_SIZE
     vis.headlight.ambient = [look.HEADLIGHT_AMBIENT] * 3
     vis.headlight.diffuse = [look.HEADLIGHT_DIFFUSE] * 3
     vis.headlight.specular = [0.0, 0.0, 0.0]
@@ -173,7 +223,7 @@ def build_world(agent: Placed, objects: list[Placed], quality: str = "fast",
     if quality == "high":
         spec.lights[0].castshadow = True
     _add_agent(wb, agent)
-    _add_actuators(spec)
+    _add_grounded_sensor(spec)
 
     goals_spec, zones, bounce_specs = [], [], []
     for n, obj in enumerate(objects):
@@ -205,6 +255,9 @@ def build_world(agent: Placed, objects: list[Placed], quality: str = "fast",
         zones=zones,
         bounce=bounce,
         objects=list(objects),
+        agent_yaw_adr=int(model.jnt_qposadr[jid[3]]),
+        agent_velocity=slice(int(model.jnt_dofadr[jid[0]]), int(model.jnt_dofadr[jid[2]]) + 1),
+        grounded_sensor=int(model.sensor_adr[model.sensor("agent_grounded").id]),
         eye_camera=model.camera("eye").id,
         overhead_camera=model.camera("overhead").id,
     )

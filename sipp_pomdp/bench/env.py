@@ -1,8 +1,8 @@
 """`sipp-pomdp bench env`: arena env steps/s beside the raw MuJoCo limit, in the same run.
 
 The raw limit for a task is the same model, from the same start state with
-the same actions, doing only what an agent step must: set the servo targets,
-``frame_skip`` frames of ``mj_step`` and one render (update scene, render,
+the same actions, doing only what an agent step must: the env's per-frame
+agent dynamics for its frames per step (``World.step_frame``) and one render (update scene, render,
 read pixels) with the same GL context, no Python beyond the loop. The env and
 the raw loop are measured in alternating rounds so machine drift hits both
 alike; the ratio is what to read.
@@ -54,19 +54,16 @@ def _env_rate(env, actions) -> float:
 def _raw_rate(env, actions, start_state) -> float:
     """The raw MuJoCo limit: the same model, start state and actions, nothing but what a step must do.
 
-    Per agent step: the servo targets of the action (three numbers, set once per
-    frame as the env does), ``frame_skip`` frames of ``mj_step`` and one render
+    Per agent step: ``frames_per_step`` physics frames of the env's own per-frame
+    dynamics (``World.step_frame``: a turn, a push or quick stop, ``mj_step``) and one render
     (update scene, render, read pixels) with the env's own GL context. The same
     states give the same views, so both loops draw the same pixels: what a frame
     costs depends on what is in view (a transparent tunnel filling it costs more).
     """
-    import math
-
     import mujoco
     import numpy as np
 
     from sipp_pomdp.arena.env import MOVES, TURNS
-    from sipp_pomdp.arena.world import AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS
 
     model = env.world.model
     data = mujoco.MjData(model)
@@ -81,15 +78,12 @@ def _raw_rate(env, actions, start_state) -> float:
     cam.fixedcamid = env.world.eye_camera
     viewport = mujoco.MjrRect(0, 0, env.size, env.size)
     buf = np.empty((env.size, env.size, 3), dtype=np.uint8)
-    yaw_adr = int(env.world.agent_qpos[3])
-    ctrl, qpos = data.ctrl, data.qpos
+    step_frame, frames = env.world.step_frame, env.frames_per_step
     start = time.perf_counter()
     for a in actions:
-        move, turn = MOVES[a // 3] * AGENT_SPEED, TURNS[a % 3] * AGENT_TURN_RATE
-        for _ in range(env.frame_skip):
-            yaw = qpos[yaw_adr]
-            ctrl[0], ctrl[1], ctrl[2] = move * math.cos(yaw), move * math.sin(yaw), turn
-            mujoco.mj_step(model, data, nstep=FRAME_SUBSTEPS)
+        move, turn = MOVES[a // 3], TURNS[a % 3]
+        for _ in range(frames):
+            step_frame(data, move, turn)
         mujoco.mjv_updateScene(model, data, option, perturb, cam, mujoco.mjtCatBit.mjCAT_ALL, scene)
         mujoco.mjr_render(viewport, scene, ctx)
         mujoco.mjr_readPixels(buf, None, viewport, ctx)

@@ -100,7 +100,8 @@ class SB3:
         from sipp_pomdp.envs import make_env
 
         cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
-        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "max_steps", "reward", "quality")}
+        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "decision_period", "max_steps", "reward", "quality")
+                      if k in cfg["env"]}
         ppo_cfg = cfg["agent"]["ppo"]
         fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
         self.venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns),
