@@ -68,11 +68,13 @@ def test_03_23_01_goal_is_straight_ahead(animalai_configs):
         .split("    - !Item\n      name: Cardbox1")[0] + "    - !Item\n      name: GoodGoal" + \
         text.split("name: GoodGoal")[1]
     env2 = ArenaEnv(parse_arena_config(no_boxes, "03-23-01-no-boxes.yaml"))
-    obs, _ = env2.reset(seed=0)
-    mask = goal_mask(obs)
+    env2.reset(seed=0)
+    # 30 units off through Animal-AI's 100-degree camera the goal is about one pixel wide at 84 x 84,
+    # so look at a larger render of the same view.
+    mask = goal_mask(env2.render_first_person(336))
     assert mask.sum() >= 2, "the goal is not in view"
     cols = np.nonzero(mask)[1]
-    assert abs(cols.mean() - 41.5) < 2.0, f"goal centred at column {cols.mean():.1f}, expected the middle"
+    assert abs(cols.mean() - 167.5) < 8.0, f"goal centred at column {cols.mean():.1f}, expected the middle"
 
 
 def test_same_seed_same_frames():
