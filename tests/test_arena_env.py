@@ -348,7 +348,8 @@ def test_goals_show_animalai_colours_unlit(goal, quality):
     """
     from sipp_pomdp.arena.look import GOAL_SCREEN_RGB
 
-    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=16, r=0) + item(goal, 20, 20, size=(3, 3, 3))), quality=quality)
+    # 2.5 ahead of Animal-AI's eye (at the ball's centre, 100 degrees wide) the goal fills the centre
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=16, r=0) + item(goal, 20, 18.5, size=(3, 3, 3))), quality=quality)
     obs, _ = env.reset(seed=0)
     env.close()
     centre = obs[37:48, 37:48].reshape(-1, 3).astype(int)
