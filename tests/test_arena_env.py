@@ -68,11 +68,13 @@ def test_03_23_01_goal_is_straight_ahead(animalai_configs):
         .split("    - !Item\n      name: Cardbox1")[0] + "    - !Item\n      name: GoodGoal" + \
         text.split("name: GoodGoal")[1]
     env2 = ArenaEnv(parse_arena_config(no_boxes, "03-23-01-no-boxes.yaml"))
-    obs, _ = env2.reset(seed=0)
-    mask = goal_mask(obs)
+    env2.reset(seed=0)
+    # 30 units off through Animal-AI's 100-degree camera the goal is about one pixel wide at 84 x 84,
+    # so look at a larger render of the same view.
+    mask = goal_mask(env2.render_first_person(336))
     assert mask.sum() >= 2, "the goal is not in view"
     cols = np.nonzero(mask)[1]
-    assert abs(cols.mean() - 41.5) < 2.0, f"goal centred at column {cols.mean():.1f}, expected the middle"
+    assert abs(cols.mean() - 167.5) < 8.0, f"goal centred at column {cols.mean():.1f}, expected the middle"
 
 
 def test_same_seed_same_frames():
@@ -127,18 +129,20 @@ def test_info_and_views():
     assert env.render_first_person(128).shape == (128, 128, 3)
 
 
-def test_light_box_is_pushed_heavy_box_barely():
+def test_light_box_is_pushed_faster_than_heavy_box():
+    # Animal-AI's masses (agent 100, LightBlock 220, HeavyBlock 420) against the agent's 60 u/s^2
+    # push: both yield; over 5 steps (0.6 s) the light block goes about 2.6 units, the heavy about 1.5.
     moved = {}
     for name in ("LightBlock", "HeavyBlock"):
-        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 13, size=(2, 1, 2))))
+        env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item(name, 20, 12.5, size=(2, 1, 4))))
         env.reset(seed=0)
         start = env.data.xpos[body_of(env, name)].copy()
-        for _ in range(30):
+        for _ in range(5):
             env.step(FORWARD)
         moved[name] = np.linalg.norm(env.data.xpos[body_of(env, name)] - start)
         env.close()
-    assert moved["LightBlock"] > 3.0, moved
-    assert moved["HeavyBlock"] < 0.6 * moved["LightBlock"], moved
+    assert moved["LightBlock"] > 1.5, moved
+    assert 0.2 * moved["LightBlock"] < moved["HeavyBlock"] < 0.8 * moved["LightBlock"], moved
 
 
 def test_vector_env_stacks_four_frames():
@@ -160,13 +164,21 @@ def test_make_env_by_task_and_by_path(tmp_path):
 
 
 def test_blackout_frames_are_dark_and_the_light_returns():
-    assert [is_dark(f, (4, 8)) for f in (3, 4, 7, 8)] == [False, True, True, False]
-    assert [is_dark(f, (-4,)) for f in (3, 4, 7, 8)] == [False, True, True, False]
-    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[4, 8]"),
-                   frame_skip=2)
+    # Blackout values count Animal-AI steps: the light switches at frame value x decision period
+    # (Lights.cs LightStatus: step == _nextFrameSwitch * agentDecisionInterval).
+    assert [is_dark(f, (4, 8), 1) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    assert [is_dark(f, (-4,), 1) for f in (3, 4, 7, 8)] == [False, True, True, False]
+    assert [is_dark(f, (25, 30), 3) for f in (74, 75, 89, 90)] == [False, True, True, False]
+    assert [is_dark(f, (-20,), 3) for f in (59, 60, 119, 120, 180)] == [False, True, True, False, True]
+    # Agent steps of 6 frames: [25, 30] is dark from frame 75 to 90, after agent steps 13 and 14 (78, 84).
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[25, 30]"))
     obs, _ = env.reset(seed=0)
-    frames = [obs] + [env.step(0)[0] for _ in range(5)]  # frames 0, 2, 4, 6, 8, 10
-    assert [bool(f.max() == 0) for f in frames] == [False, False, True, True, False, False]
+    frames = [obs] + [env.step(0)[0] for _ in range(16)]  # frames 0, 6, ..., 96
+    assert [k for k, f in enumerate(frames) if f.max() == 0] == [13, 14]
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=10, r=0) + item("GoodGoal", 20, 20), blackouts="[-20]"))
+    obs, _ = env.reset(seed=0)
+    frames = [obs] + [env.step(0)[0] for _ in range(40)]  # dark over frames 60-119 and 180-239
+    assert [k for k, f in enumerate(frames) if f.max() == 0] == list(range(10, 20)) + list(range(30, 40))
 
 
 def test_animalai_reward_and_pass_mark():
@@ -336,7 +348,8 @@ def test_goals_show_animalai_colours_unlit(goal, quality):
     """
     from sipp_pomdp.arena.look import GOAL_SCREEN_RGB
 
-    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=16, r=0) + item(goal, 20, 20, size=(3, 3, 3))), quality=quality)
+    # 2.5 ahead of Animal-AI's eye (at the ball's centre, 100 degrees wide) the goal fills the centre
+    env = ArenaEnv(arena(AGENT_AT.format(x=20, z=16, r=0) + item(goal, 20, 18.5, size=(3, 3, 3))), quality=quality)
     obs, _ = env.reset(seed=0)
     env.close()
     centre = obs[37:48, 37:48].reshape(-1, 3).astype(int)
