@@ -3,7 +3,8 @@
 Top row: ``quality="fast"``, what training renders (no shadows, no
 anti-aliasing); bottom row: ``quality="high"``, what videos and figures use
 (shadows, 4x multisampling). Each column is one task at ``reset(seed)``, the
-same state in both rows, upscaled x3 nearest-neighbour so pixels stay pixels.
+same state in both rows (reset, then the scripted route towards the goal
+as in make_tasks_strip.py), upscaled x3 nearest-neighbour so pixels stay pixels.
 Run from the repository root:
 
     MUJOCO_GL=egl python docs/make_quality_strip.py
@@ -16,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from make_tasks_strip import join_columns  # docs/ is on the path when run as below
+from make_tasks_strip import approach_goal, join_columns  # docs/ is on the path when run as below
 from sipp_pomdp import video
 from sipp_pomdp.envs import TASKS, make_env
 
@@ -26,7 +27,8 @@ SCALE = 3
 def frame(task: str, seed: int, quality: str) -> np.ndarray:
     env = make_env(task, quality=quality)
     try:
-        obs, _ = env.reset(seed=seed)
+        obs, info = env.reset(seed=seed)
+        obs, _, _ = approach_goal(env, task, obs, info)
         return video.upscale_nearest(obs, SCALE)
     finally:
         env.close()

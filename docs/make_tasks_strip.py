@@ -3,9 +3,10 @@
 Top row: the agent's own 84x84 first-person frame (upscaled x3, nearest-neighbour);
 bottom row: the overhead view of the same moment, the agent's path from its
 start in orange, the agent a white dot with its heading, the goal in a yellow ring.
-Each frame comes from ``reset(seed)`` and, where ``APPROACH`` says so, a few
-steps of the scripted controller driving toward the goal (so the goal is more
-than a few pixels). Run from the repository root:
+Each frame comes from ``reset(seed)`` and the scripted controller's route
+(``sipp_pomdp.arena.scripted.task_route``) driven until the agent is within
+``NEAR`` units of the goal, so the goal is more than a few pixels (behind the
+wall and on top of the L-wall it stays hidden or small, as the tasks intend). Run from the repository root:
 
     MUJOCO_GL=egl python docs/make_tasks_strip.py
 """
@@ -18,11 +19,28 @@ from pathlib import Path
 import numpy as np
 
 from sipp_pomdp import video
-from sipp_pomdp.arena.scripted import steer
+from sipp_pomdp.arena.scripted import WaypointController, task_route
 from sipp_pomdp.envs import TASKS, make_env
 
 SCALE = 3
-APPROACH = {"goal": 25}  # scripted steps toward the goal before the frame is taken
+NEAR = 9.0  # units from the goal at which the frame is taken
+MAX_STEPS = 300
+
+
+def approach_goal(env, task: str, obs, info):
+    """Drive the task's scripted route until the agent is within NEAR of the goal
+    -> (obs, info, overhead trail in arena positions)."""
+    base = env.unwrapped
+    trail = [info["agent_pos"]]
+    controller = WaypointController(task_route(task, base))
+    for _ in range(MAX_STEPS):
+        if np.linalg.norm(np.subtract(info["agent_pos"], info["goal_pos"])[[0, 2]]) < NEAR:
+            break
+        obs, _, terminated, truncated, info = env.step(controller.act(base))
+        trail.append(info["agent_pos"])
+        if terminated or truncated:
+            break
+    return obs, info, trail
 
 
 def task_frame(task: str, seed: int, scale: int = SCALE) -> np.ndarray:
@@ -32,15 +50,9 @@ def task_frame(task: str, seed: int, scale: int = SCALE) -> np.ndarray:
         obs, info = env.reset(seed=seed)
         base = env.unwrapped
         size = 84 * scale
-        trail = [base.overhead_pixel(info["agent_pos"], size)]
         goal = base.overhead_pixel(info["goal_pos"], size)
-        for _ in range(APPROACH.get(task, 0)):
-            pos = info["agent_pos"]
-            action = steer(base.agent_rotation, (pos[0], pos[2]), (info["goal_pos"][0], info["goal_pos"][2]))
-            obs, _, terminated, truncated, info = env.step(action)
-            trail.append(base.overhead_pixel(info["agent_pos"], size))
-            if terminated or truncated:
-                break
+        obs, info, path = approach_goal(env, task, obs, info)
+        trail = [base.overhead_pixel(p, size) for p in path]
         overhead = video.draw_overhead(base.render_overhead(size), trail, goal, base.agent_rotation)
         label = video.text_bar(task, size, 30)
         return np.vstack([label, video.upscale_nearest(obs, scale), overhead])
