@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+from pathlib import Path
 
 # command name -> (module, one-line help)
 COMMANDS = {
@@ -37,12 +39,55 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class UsageError(Exception):
+    """A bad command line (exit code 2, as argparse's own errors)."""
+
+
+def check_output_path(path, option: str) -> Path:
+    """Fail before any work if ``path`` cannot be written (its folder is made if missing)."""
+    path = Path(path)
+    if path.is_dir():
+        raise UsageError(f"{option} {path}: is a folder; give a file name")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"{option} {path}: cannot make its folder: {exc.strerror or exc}") from None
+    if not os.access(path.parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise UsageError(f"{option} {path}: not writable")
+    return path
+
+
+def one_line(exc: BaseException) -> str:
+    """An exception as one line of at most 300 characters."""
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text if len(text) <= 300 else text[:300] + "..."
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run a command; any error ends in one line on stderr and exit code 1 (2 for a bad
+    command line), never a traceback. SIPP_POMDP_TRACEBACK=1 shows the traceback."""
     argv = sys.argv[1:] if argv is None else argv
     parser = build_parser()
     args = parser.parse_args(argv)
     module = importlib.import_module(args._module)
-    return int(module.run(args) or 0)
+    prefix = f"sipp-pomdp {args.command}: error:"
+    try:
+        return int(module.run(args) or 0)
+    except KeyboardInterrupt:
+        print(f"sipp-pomdp {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except UsageError as exc:
+        print(f"{prefix} {one_line(exc)}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # noqa: BLE001 - the last line of defence: one line, not a traceback
+        if os.environ.get("SIPP_POMDP_TRACEBACK"):
+            raise
+        from sipp_pomdp.arena.config import ArenaFileError
+
+        known = (ArenaFileError, FileNotFoundError, PermissionError, ValueError, OSError)
+        name = "" if isinstance(exc, known) else f"{type(exc).__name__}: "
+        print(f"{prefix} {name}{one_line(exc)}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

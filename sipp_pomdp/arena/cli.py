@@ -31,12 +31,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     run.add_argument("--lenient", action="store_true")
 
 
+MAX_VIEW_SIZE = 4096  # pixels per view of `arena show` (a 4096x8192 RGB image is 100 MB)
+
+
 def arena_files(paths) -> list[Path]:
-    """Files named, and the .yaml/.yml files inside folders named, in order."""
+    """Files named, task names (as `arena show` takes them), and the .yaml/.yml files
+    inside folders named, in order."""
+    from sipp_pomdp.envs import packaged_arenas
+
+    shipped = packaged_arenas()
     out = []
     for p in map(Path, paths):
         if p.is_dir():
             out.extend(sorted(q for q in p.rglob("*") if q.suffix in (".yaml", ".yml")))
+        elif not p.exists() and str(p) in shipped:
+            out.append(shipped[str(p)])
         else:
             out.append(p)
     return out
@@ -61,7 +70,7 @@ def _check(args) -> int:
         total_arenas += len(config.arenas)
         total_items += n_items
         types.update(names)
-        status = "ok" + (f" ({len(caught)} skipped)" if caught else "")
+        status = "ok" + (f" ({len(caught)} warning{'s' * (len(caught) > 1)})" if caught else "")
         rows.append((str(f), str(len(config.arenas)), str(n_items), status))
         for w in caught:
             print(f"warning: {w.message}", file=sys.stderr)
@@ -81,16 +90,24 @@ def _show(args) -> int:
     import imageio.v3 as iio
     import numpy as np
 
+    from sipp_pomdp.arena.config import load_arena_config
     from sipp_pomdp.arena.env import ArenaEnv
+    from sipp_pomdp.cli import UsageError, check_output_path
     from sipp_pomdp.envs import resolve_arena
 
-    env = ArenaEnv(resolve_arena(args.path), quality=args.quality, lenient=args.lenient,
-                   arena_index=args.arena_index)
-    _, info = env.reset(seed=args.seed)
-    image = np.concatenate([env.render_overhead(args.size), env.render_first_person(args.size)], axis=1)
-    env.close()
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
+    if not 8 <= args.size <= MAX_VIEW_SIZE:
+        raise UsageError(f"--size {args.size}: expected 8 to {MAX_VIEW_SIZE} pixels")
+    out = check_output_path(args.out, "--out")
+    config = load_arena_config(resolve_arena(args.path), lenient=args.lenient)
+    if args.arena_index is not None and not 0 <= args.arena_index < len(config.arenas):
+        raise UsageError(f"--arena-index {args.arena_index}: {config.path} has {len(config.arenas)} arenas "
+                         f"(0 to {len(config.arenas) - 1})")
+    env = ArenaEnv(config, quality=args.quality, arena_index=args.arena_index)
+    try:
+        _, info = env.reset(seed=args.seed)
+        image = np.concatenate([env.render_overhead(args.size), env.render_first_person(args.size)], axis=1)
+    finally:
+        env.close()
     iio.imwrite(out, image)
     print(f"wrote {out} (arena {info['arena_index']}: overhead left, first-person right)")
     return 0

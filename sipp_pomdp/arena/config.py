@@ -5,11 +5,18 @@ The loader knows exactly the Animal-AI tags (``!ArenaConfig``, ``!Arena``,
 construct an arbitrary Python object. Every node keeps its line, and every
 validation error names the file, the line, the arena, the item and the field,
 and says what was expected.
+
+Hostile or careless files fail the same way: messages show a user's value
+only up to ``MAX_SHOWN`` characters (an alias bomb must not be printed),
+nesting too deep and numbers too large are errors, and files over
+``MAX_FILE_BYTES`` are refused before they are parsed. libyaml's C parser is
+used where installed (same tags, same line numbers, ~10x faster).
 """
 
 from __future__ import annotations
 
 import math
+import re
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +27,8 @@ import yaml
 from sipp_pomdp.arena.catalogue import CATALOGUE, canonical_name, supported_names
 
 RANDOM = -1.0  # Animal-AI's "draw this component at random"
+MAX_FILE_BYTES = 2_000_000  # ~20,000 items; Animal-AI's competition files are a few kB
+MAX_SHOWN = 60  # characters of a user's value shown in a message
 
 
 class ArenaFileError(ValueError):
@@ -94,8 +103,13 @@ class _Seq(list):
     line: int = 0
 
 
-class _ArenaLoader(yaml.SafeLoader):
-    """SafeLoader plus the five Animal-AI tags; every mapping keeps line numbers."""
+class _ArenaLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """SafeLoader (libyaml's where installed) plus the five Animal-AI tags; every
+    mapping keeps line numbers and notes its duplicate keys."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.duplicates: list[tuple[int, Any]] = []  # (line, key) of keys seen twice in one mapping
 
 
 def _construct_tagged(tag: str):
@@ -110,6 +124,14 @@ def _construct_tagged(tag: str):
         out.key_lines = {}
         for key_node, value_node in node.value:
             key = loader.construct_object(key_node, deep=True)
+            try:
+                hash(key)
+            except TypeError:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"a key must be a name or a number, got {_short(key)}", key_node.start_mark
+                ) from None
+            if key in out:
+                loader.duplicates.append((key_node.start_mark.line + 1, key))
             out[key] = loader.construct_object(value_node, deep=True)
             out.key_lines[key] = key_node.start_mark.line + 1
         return out
@@ -136,6 +158,27 @@ _ArenaLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _c
 # --------------------------------------------------------------------------- validation
 
 
+def _short(value: Any) -> str:
+    """A user's value for a message: a scalar's repr up to MAX_SHOWN characters, else its kind.
+
+    Never repr() a container: an alias bomb expands to gigabytes."""
+    if isinstance(value, dict):
+        return f"a mapping ({getattr(value, 'tag', '') or 'no tag'})"
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10 ** 30:
+        return f"an integer of {len(str(abs(value))) if abs(value) < 10 ** 4000 else 'over 4000'} digits"
+    if isinstance(value, (str, bytes, int, float, bool)) or value is None:
+        text = repr(value)
+        return text if len(text) <= MAX_SHOWN else text[:MAX_SHOWN] + f"... ({len(text)} characters)"
+    return f"a {type(value).__name__}"
+
+
+# YAML 1.1 reads 1e3 (no dot, no sign) as a string; Animal-AI (YamlDotNet, into a float field)
+# reads it as a number, so arena files are read as Animal-AI reads them, with a warning
+_EXPONENT = re.compile(r"^[-+]?(?:[0-9][0-9_]*)?\.?[0-9_]*[eE][-+]?[0-9]+$")
+
+
 class _Where:
     """Builds 'file:line: arena 0, item 2 (Wall), field 'sizes'' prefixes."""
 
@@ -153,6 +196,9 @@ class _Where:
         where = ", ".join(parts)
         return ArenaFileError(f"{self.path}:{line}: {where + ': ' if where else ''}{what}")
 
+    def warn(self, line: int, what: str, **ctx) -> None:
+        warnings.warn(str(self.error(line, what, **ctx)), stacklevel=3)
+
 
 def _line_of(node: Any, key: str | None, default: int) -> int:
     if isinstance(node, _Node):
@@ -162,23 +208,42 @@ def _line_of(node: Any, key: str | None, default: int) -> int:
     return getattr(node, "line", default) or default
 
 
+def _exponent_string(value: Any) -> float | None:
+    if not (isinstance(value, str) and len(value) < 40 and _EXPONENT.match(value)):
+        return None
+    try:
+        return float(value.replace("_", ""))
+    except ValueError:  # "e3", ".e3"
+        return None
+
+
 def _number(value: Any, where: _Where, line: int, **ctx) -> float:
+    number = _exponent_string(value)
+    if number is not None:
+        if math.isfinite(number):
+            where.warn(line, f"read {value!r} as the number {number:g} (YAML 1.1 reads an exponent without a "
+                             "dot as a string; write 1.0e+3 to be portable)", **ctx)
+        value = number
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise where.error(line, f"expected a number, got {value!r}", **ctx)
-    if not math.isfinite(value):
-        raise where.error(line, f"expected a finite number, got {value!r}", **ctx)
-    return float(value)
+        raise where.error(line, f"expected a number, got {_short(value)}", **ctx)
+    try:
+        number = float(value)
+    except OverflowError:
+        raise where.error(line, f"number too large: {_short(value)}", **ctx) from None
+    if not math.isfinite(number):
+        raise where.error(line, f"expected a finite number, got {_short(value)}", **ctx)
+    return number
 
 
 def _components(value: Any, tag: str, keys: str, where: _Where, line: int, **ctx) -> tuple[list[float], int]:
     """The numbers of a ``!Vector3`` / ``!RGB`` mapping (missing keys are 0) and its line."""
     braces = ", ".join(f"{k}: .." for k in keys)
     if not isinstance(value, _Node) or value.tag not in (tag, ""):
-        raise where.error(line, f"expected {tag} {{{braces}}}, got {value!r}", **ctx)
+        raise where.error(line, f"expected {tag} {{{braces}}}, got {_short(value)}", **ctx)
     line = value.line or line
     unknown = set(value) - set(keys)
     if unknown:
-        raise where.error(line, f"{tag} has unknown keys {sorted(unknown)}; expected {', '.join(keys)}", **ctx)
+        raise where.error(line, f"{tag} has unknown keys {sorted(map(_short, unknown))}; expected {', '.join(keys)}", **ctx)
     return [_number(value.get(k, 0), where, _line_of(value, k, line), **ctx) for k in keys], line
 
 
@@ -199,7 +264,7 @@ def _list(value: Any, where: _Where, line: int, **ctx) -> list:
     if value is None:
         return []
     if not isinstance(value, list):
-        raise where.error(line, f"expected a list, got {value!r}", **ctx)
+        raise where.error(line, f"expected a list, got {_short(value)}", **ctx)
     return value
 
 
@@ -211,20 +276,20 @@ _ITEM_FIELDS = {"name", "positions", "rotations", "sizes", "colors"}
 def _item(node: Any, where: _Where, arena: int, index: int, lenient: bool) -> Item | None:
     line = _line_of(node, None, 0)
     if not isinstance(node, _Node) or node.tag not in ("!Item", ""):
-        raise where.error(line, f"expected an !Item mapping, got {node!r}", arena=arena, item=index)
+        raise where.error(line, f"expected an !Item mapping, got {_short(node)}", arena=arena, item=index)
     if "name" not in node:
         raise where.error(line, "missing 'name' (the object type)", arena=arena, item=index)
     raw_name = node["name"]
     if not isinstance(raw_name, str):
-        raise where.error(_line_of(node, "name", line), f"expected an object type name, got {raw_name!r}",
+        raise where.error(_line_of(node, "name", line), f"expected an object type name, got {_short(raw_name)}",
                           arena=arena, item=index, field_name="name")
     name = canonical_name(raw_name)
-    label = f"{index} ({raw_name})"
+    label = f"{index} ({raw_name if len(raw_name) <= MAX_SHOWN else _short(raw_name)})"
     if name is None:
-        message = (f"unknown object type {raw_name!r}; supported types: {', '.join(supported_names())}")
+        message = (f"unknown object type {_short(raw_name)}; supported types: {', '.join(supported_names())}")
         if lenient:
             warnings.warn(f"{where.path}:{_line_of(node, 'name', line)}: arena {arena}, item {index}: "
-                          f"skipping unknown object type {raw_name!r} (--lenient)", stacklevel=2)
+                          f"skipping unknown object type {_short(raw_name)} (--lenient)", stacklevel=2)
             return None
         raise where.error(_line_of(node, "name", line), message, arena=arena, item=label, field_name="name")
 
@@ -253,13 +318,13 @@ def _first(node: _Node, *keys: str):
 def _arena(node: Any, index: int, where: _Where, lenient: bool) -> Arena:
     line = _line_of(node, None, 0)
     if not isinstance(node, _Node) or node.tag not in ("!Arena", ""):
-        raise where.error(line, f"expected an !Arena mapping, got {node!r}", arena=index)
+        raise where.error(line, f"expected an !Arena mapping, got {_short(node)}", arena=index)
     key, t = _first(node, "timeLimit", "t")
     time_limit = 0
     if key is not None:
         tl = _number(t, where, _line_of(node, key, line), arena=index, field_name=key)
         if tl < 0 or tl != int(tl):
-            raise where.error(_line_of(node, key, line), f"expected a whole number of steps >= 0, got {t!r}",
+            raise where.error(_line_of(node, key, line), f"expected a whole number of steps >= 0, got {_short(t)}",
                               arena=index, field_name=key)
         time_limit = int(tl)
     key, pm = _first(node, "passMark", "pass_mark")
@@ -270,7 +335,7 @@ def _arena(node: Any, index: int, where: _Where, lenient: bool) -> Arena:
     for b in blackouts_raw:
         v = _number(b, where, _line_of(node, "blackouts", line), arena=index, field_name="blackouts")
         if v != int(v):
-            raise where.error(_line_of(node, "blackouts", line), f"expected whole frame numbers, got {b!r}",
+            raise where.error(_line_of(node, "blackouts", line), f"expected whole frame numbers, got {_short(b)}",
                               arena=index, field_name="blackouts")
         blackouts.append(int(v))
     if any(b < 0 for b in blackouts) and len(blackouts) != 1:
@@ -284,10 +349,35 @@ def _arena(node: Any, index: int, where: _Where, lenient: bool) -> Arena:
 
 
 def parse_arena_config(text: str, path: str = "<string>", *, lenient: bool = False) -> ArenaConfig:
-    """Parse and validate the text of an Animal-AI arena file."""
+    """Parse and validate the text of an Animal-AI arena file.
+
+    Raises ArenaFileError for every malformed file; warns (``warnings.warn``) on
+    what Animal-AI accepts but is likely a mistake: duplicate keys, positions
+    outside the arena or under the floor, exponents YAML 1.1 reads as strings."""
     where = _Where(path)
+    size = len(text.encode("utf-8", "surrogatepass"))
+    if size > MAX_FILE_BYTES:
+        raise where.error(0, f"file too large: {size:,} bytes, the limit is {MAX_FILE_BYTES:,} "
+                             "(sipp_pomdp.arena.config.MAX_FILE_BYTES)")
     try:
-        root = yaml.load(text, Loader=_ArenaLoader)  # noqa: S506 - _ArenaLoader is a SafeLoader
+        root, duplicates = _load_yaml(text, where)
+        for line, key in duplicates:
+            where.warn(line, f"duplicate key {_short(key)}: the last one wins, the earlier ones are ignored")
+        config = _config(root, where, path, lenient)
+    except RecursionError:
+        raise where.error(0, "nested too deeply") from None
+    except MemoryError:
+        raise where.error(0, "too large to hold in memory") from None
+    from sipp_pomdp.arena.layout import check_buildable  # layout imports this module
+
+    check_buildable(config)
+    return config
+
+
+def _load_yaml(text: str, where: _Where):
+    loader = _ArenaLoader(text)
+    try:
+        return loader.get_single_data(), loader.duplicates
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else 0
@@ -296,7 +386,14 @@ def parse_arena_config(text: str, path: str = "<string>", *, lenient: bool = Fal
             problem += " (known tags: !ArenaConfig, !Arena, !Item, !Vector3, !RGB)"
         raise where.error(line, f"invalid YAML: {problem}") from None
     except yaml.YAMLError as exc:
-        raise where.error(0, f"invalid YAML: {exc}") from None
+        raise where.error(0, f"invalid YAML: {str(exc).splitlines()[0][:200]}") from None
+    except (ValueError, OverflowError) as exc:  # e.g. a timestamp like 2020-13-45
+        raise where.error(0, f"invalid YAML value: {str(exc)[:200]}") from None
+    finally:
+        loader.dispose()
+
+
+def _config(root: Any, where: _Where, path: str, lenient: bool) -> ArenaConfig:
     if not isinstance(root, _Node) or root.tag not in ("!ArenaConfig", ""):
         raise where.error(getattr(root, "line", 1), "expected the file to be an !ArenaConfig mapping with 'arenas'")
     if "arenas" not in root:
@@ -307,7 +404,7 @@ def parse_arena_config(text: str, path: str = "<string>", *, lenient: bool = Fal
     arenas = []
     for key, node in arenas_node.items():
         if isinstance(key, bool) or not isinstance(key, int) or key < 0:
-            raise where.error(_line_of(arenas_node, key, 0), f"expected an arena number 0, 1, ..., got {key!r}")
+            raise where.error(_line_of(arenas_node, key, 0), f"expected an arena number 0, 1, ..., got {_short(key)}")
         arenas.append(_arena(node, key, where, lenient))
     if not arenas:
         raise where.error(_line_of(root, "arenas", root.line), "the file defines no arenas")
@@ -315,7 +412,7 @@ def parse_arena_config(text: str, path: str = "<string>", *, lenient: bool = Fal
     options = {k: v for k, v in root.items() if k not in ("arenas",)}
     randomize = options.pop("randomizeArenas", False)
     if not isinstance(randomize, bool):
-        raise where.error(_line_of(root, "randomizeArenas", root.line), f"expected true or false, got {randomize!r}",
+        raise where.error(_line_of(root, "randomizeArenas", root.line), f"expected true or false, got {_short(randomize)}",
                           field_name="randomizeArenas")
     return ArenaConfig(path=path, arenas=tuple(arenas), randomize_arenas=randomize, options=options)
 
@@ -324,11 +421,18 @@ def load_arena_config(path: str | Path, *, lenient: bool = False) -> ArenaConfig
     """Read and validate an arena file; raises ArenaFileError with file and line."""
     path = Path(path)
     try:
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ArenaFileError(f"{path}: file too large: {path.stat().st_size:,} bytes, the limit is "
+                                 f"{MAX_FILE_BYTES:,} (sipp_pomdp.arena.config.MAX_FILE_BYTES)")
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ArenaFileError(f"{path}: no such arena file") from None
+    except IsADirectoryError:
+        raise ArenaFileError(f"{path}: is a folder, not an arena file") from None
     except UnicodeDecodeError as exc:
-        raise ArenaFileError(f"{path}: not a UTF-8 text file ({exc})") from None
+        raise ArenaFileError(f"{path}: not a UTF-8 text file ({exc.reason} at byte {exc.start})") from None
+    except OSError as exc:
+        raise ArenaFileError(f"{path}: cannot read: {exc.strerror or exc}") from None
     return parse_arena_config(text, str(path), lenient=lenient)
 
 

@@ -10,15 +10,46 @@ always placed first. Everything here is in Animal-AI coordinates (y up).
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from sipp_pomdp.arena.catalogue import CATALOGUE
-from sipp_pomdp.arena.config import RANDOM, Arena, Item
+from sipp_pomdp.arena.config import RANDOM, Arena, ArenaConfig, ArenaFileError, Item
 
 ARENA_SIZE = 40.0
 PLACEMENT_TRIES = 20
+# MuJoCo's default arena memory holds ~1,750 geoms here (2,000 fixed walls die in
+# mj_broadphase with "mj_stackAlloc: out of memory"), so an arena may ask for this many
+MAX_GEOMS = 1500
+# geoms each object type builds (builders.py; pinned by a test), 1 for types not listed
+GEOMS_PER_OBJECT = {"CylinderTunnel": 16, "CylinderTunnelTransparent": 16, "UBlock": 3, "LBlock": 2,
+                    "JBlock": 2, "HollowBox": 4}
+
+
+def check_buildable(config: ArenaConfig) -> None:
+    """What ``layout_arena`` and MuJoCo would fail on, as ArenaFileErrors naming file and line
+    (so ``arena check`` catches it); warns on positions outside the arena or under the floor."""
+    for arena in config.arenas:
+        agents = [it for it in arena.items if it.name == "Agent"]
+        if len(agents) > 1:
+            raise ArenaFileError(f"{config.path}:{agents[1].line}: arena {arena.index}: {len(agents)} Agent "
+                                 "items; expected at most one")
+        geoms = sum(GEOMS_PER_OBJECT.get(it.name, 1) * it.copies for it in arena.items if it.name != "Agent")
+        if geoms > MAX_GEOMS:
+            raise ArenaFileError(f"{config.path}:{arena.line}: arena {arena.index}: its objects need {geoms:,} "
+                                 f"MuJoCo geoms; the limit is {MAX_GEOMS:,} (MuJoCo runs out of memory beyond it)")
+        for j, item in enumerate(arena.items):
+            for k, p in enumerate(item.positions):
+                outside = [f"{axis}={v:g}" for axis, v in (("x", p.x), ("z", p.z))
+                           if v != RANDOM and not 0 <= v <= ARENA_SIZE]
+                if p.y != RANDOM and p.y < 0:
+                    outside.append(f"y={p.y:g} (under the floor)")
+                if outside:
+                    warnings.warn(f"{config.path}:{item.line}: arena {arena.index}, item {j} ({item.source_name or item.name}), "
+                                  f"position {k}: outside the {ARENA_SIZE:g}x{ARENA_SIZE:g} arena: "
+                                  f"{', '.join(outside)}", stacklevel=3)
 
 
 @dataclass(frozen=True)
