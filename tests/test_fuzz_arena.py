@@ -1,0 +1,117 @@
+"""Property-based fuzzing of the arena loader (issue 17): any document either loads or raises
+ArenaFileError, within a time and a memory bound. Example counts and deadlines are set
+explicitly so that CI spends a few seconds here, not minutes."""
+
+import tracemalloc
+import warnings
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from sipp_pomdp.arena.config import ArenaConfig, ArenaFileError, parse_arena_config
+
+MEMORY_BOUND = 64 * 2**20  # bytes any one document may make the loader allocate
+FUZZ = settings(max_examples=300, deadline=2000, suppress_health_check=[HealthCheck.too_slow],
+                derandomize=True)  # the same cases in every CI run: a failure is never a fluke
+
+NAMES = ["GoodGoal", "Wall", "Agent", "BadGoal", "CylinderTunnel", "Cardbox1", "GoldenGoal", "HollowBox",
+         "DeathZone", "LightBlock"]
+TAGS = ["!Vector3", "!RGB", "!Item", "!Arena", "!ArenaConfig", "!Bogus", "!!python/object:os.system",
+        "!!binary", "!!timestamp", "!!float", "!!int", "!!str", "!!set", "!!omap"]
+FIELDS = ["name", "positions", "rotations", "sizes", "colors", "t", "timeLimit", "pass_mark", "passMark",
+          "blackouts", "items", "x", "y", "z", "r", "g", "b", "randomizeArenas", "arenas", "0", "1", "-1"]
+
+scalars = st.one_of(
+    st.integers(-10**3, 10**3).map(str),
+    st.integers(1, 1200).map(lambda n: "9" * n),          # integers past float's range
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.sampled_from(["1e3", "1e300", "1e400", "-1e-5", ".inf", "-.inf", ".nan", "~", "null", "true", "no",
+                     "0x1F", "0o17", "1_000", "2020-13-45", "2001-12-14", "12:30:45", "''", '""', "-", "?", "*missing"]),
+    st.sampled_from(NAMES),
+    st.text(st.characters(exclude_categories=["Cc", "Cs"]), max_size=20).map(
+        lambda s: '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'),
+)
+broken = st.text(alphabet="abcxyz019 -:[]{},&*!|>#%@`'\"\n\t", max_size=12)  # mostly not YAML
+
+
+def _values(children, aliases=True):
+    keyed = st.tuples(st.sampled_from(FIELDS), children).map(lambda kv: f"{kv[0]}: {kv[1]}")
+    return st.one_of(
+        st.lists(children, max_size=4).map(lambda xs: "[" + ", ".join(xs) + "]"),
+        st.lists(keyed, max_size=4).map(lambda xs: "{" + ", ".join(xs) + "}"),
+        st.tuples(st.sampled_from(TAGS), st.lists(keyed, max_size=3)).map(
+            lambda t: f"{t[0]} {{" + ", ".join(t[1]) + "}"),
+        st.sampled_from(["*bomb", "*v"] if aliases else ["[]"]),
+    )
+
+
+anchored = st.recursive(scalars, lambda c: _values(c, aliases=False), max_leaves=10)
+values = st.one_of(st.recursive(scalars, _values, max_leaves=20), broken)
+# well-formed values a file could hold, so that most documents get past the YAML parser
+sane = st.one_of(
+    st.integers(-5, 45).map(str), st.floats(-5, 45, allow_nan=False).map(repr), st.sampled_from(["-1", "1e3"]))
+vector = st.tuples(st.sampled_from(["!Vector3", "!RGB", ""]), sane, sane, sane).map(
+    lambda t: f"{t[0]} {{x: {t[1]}, y: {t[2]}, z: {t[3]}}}" if t[0] != "!RGB" else f"!RGB {{r: {t[1]}, g: {t[2]}, b: {t[3]}}}")
+vectors = st.lists(st.one_of(vector, sane), max_size=4).map(lambda xs: "[" + ", ".join(xs) + "]")
+field_values = st.one_of(vectors, vectors, vectors, sane, values)
+BOMB = ("b0: &b0 [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n"
+        + "".join(f"b{i}: &b{i} [{', '.join([f'*b{i - 1}'] * 9)}]\n" for i in range(1, 9))
+        + "b9: &bomb [" + ", ".join(["*b8"] * 9) + "]\n")
+
+
+@st.composite
+def documents(draw) -> str:
+    """An arena file shaped like a real one, with any value anywhere, and anchors to alias."""
+    lines = ["!ArenaConfig\n" if draw(st.booleans()) else "", BOMB,
+             f"v: &v {draw(anchored)}\n", "arenas:\n"]
+    for a in range(draw(st.sampled_from([0, 1, 1, 2, 3]))):
+        lines.append(f"  {draw(st.sampled_from([str(a), str(a), '0', 'x', '-1', '[1]', '9' * 30]))}: !Arena\n")
+        for key in draw(st.lists(st.sampled_from(["t", "pass_mark", "blackouts", "timeLimit"]), max_size=2)):
+            lines.append(f"    {key}: {draw(st.one_of(sane, field_values))}\n")
+        lines.append("    items:\n")
+        for _ in range(draw(st.integers(0, 4))):
+            lines.append(f"    - !Item\n      name: {draw(st.one_of(st.sampled_from(NAMES), st.sampled_from(NAMES), values))}\n")
+            for key in draw(st.lists(st.sampled_from(["positions", "rotations", "sizes", "colors", "name"]),
+                                     max_size=3)):
+                lines.append(f"      {key}: {draw(field_values)}\n")
+    text = "".join(lines)
+    # a few documents are also cut or spliced at a random point, as a careless edit would
+    cut = draw(st.one_of(st.none(), st.none(), st.none(), st.integers(0, max(len(text) - 1, 0))))
+    return text if cut is None else text[:cut] + draw(st.sampled_from(["", "\n", "  ", ":", "- ", "&", "*"]))
+
+
+nested = st.tuples(st.integers(1, 20_000), st.sampled_from([("[", "]"), ("{a: ", "}"), ("- ", "")])).map(
+    lambda t: "arenas:\n  0: " + t[1][0] * t[0] + "1" + t[1][1] * t[0] + "\n")
+
+def _loads_or_refuses(text: str) -> None:
+    tracemalloc.start()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            try:
+                assert isinstance(parse_arena_config(text, "fuzz.yaml"), ArenaConfig)
+            except ArenaFileError as exc:
+                message = str(exc)
+                assert message.startswith("fuzz.yaml:") and len(message) < 2000, message[:500]
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < MEMORY_BOUND, f"{peak / 2**20:.0f} MiB"
+
+
+@FUZZ
+@given(documents())
+def test_any_arena_document_loads_or_raises_arena_file_error(text):
+    _loads_or_refuses(text)
+
+
+@settings(max_examples=40, deadline=2000, derandomize=True)
+@given(nested)
+def test_any_nesting_loads_or_raises_arena_file_error(text):
+    _loads_or_refuses(text)
+
+
+@settings(max_examples=200, deadline=2000, derandomize=True)
+@given(st.text(max_size=300))
+def test_any_text_loads_or_raises_arena_file_error(text):
+    _loads_or_refuses(text)
