@@ -7,6 +7,7 @@
     RUN/tb/                    TensorBoard events of the same numbers
     RUN/checkpoints/step_*.pt  the network every train.checkpoint_every live steps
     RUN/checkpoints/latest.pt  the full training state of the newest checkpoint
+    RUN/checkpoints/previous.pt  the one before it (resume falls back to it if latest.pt is corrupt)
     RUN/final.pt               the trained network
     RUN/videos/                episodes recorded with --video-every
 
@@ -320,7 +321,7 @@ def _checkpoint(ppo, config: dict, run_dir: Path, extra: dict, periodic: bool) -
         checkpoint.save({**meta, "kind": "model", "model": ppo.model.state_dict()},
                         run_dir / "checkpoints" / f"step_{ppo.live_steps:09d}.pt")
     checkpoint.save({**meta, "kind": "training_state", "ppo": ppo.state_dict()},
-                    run_dir / "checkpoints" / "latest.pt")
+                    run_dir / "checkpoints" / "latest.pt", keep_previous=run_dir / "checkpoints" / "previous.pt")
 
 
 def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int):
@@ -360,7 +361,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         print(f"sipp-pomdp train: {run_dir.name}: precision {tcfg['precision']} ({why})", file=sys.stderr)
 
     state = None
-    restart_in_place = resume and not (run_dir / "checkpoints" / "latest.pt").exists()
+    restart_in_place = resume and not checkpoint.training_state_exists(run_dir / "checkpoints")
     if restart_in_place:  # killed before its first checkpoint, so before any metrics row: start over
         stored = read_run_config(run_dir)
         if _same_but_budget(stored, config):
@@ -371,7 +372,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         torch.manual_seed(config["seed"])
     elif resume:
         stored = read_run_config(run_dir)
-        state = checkpoint.load(run_dir / "checkpoints" / "latest.pt")
+        state = checkpoint.load_training_state(
+            run_dir / "checkpoints", say=lambda m: print(f"sipp-pomdp train: {m}", file=sys.stderr))
         # the budget may differ: --resume --steps changes it, and a run killed after it did so
         # still has the old budget in its last checkpoint
         diff = _same_but_budget(stored, state["config"]) or _same_but_budget(stored, config)

@@ -95,8 +95,7 @@ def test_resume_of_a_finished_run_changes_nothing(short_run):
     assert (short_run / "metrics.csv").read_text() == before
 
 
-def test_sigkill_then_resume_gives_one_continuous_metrics_csv(tmp_path):
-    run_dir = tmp_path / "killed"
+def _train_and_kill(run_dir: Path) -> None:
     args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
     proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
@@ -114,12 +113,32 @@ def test_sigkill_then_resume_gives_one_continuous_metrics_csv(tmp_path):
             proc.kill()
     assert proc.returncode == -signal.SIGKILL
     assert not (run_dir / "final.pt").exists()
+
+
+def _resume_gives_one_continuous_metrics_csv(run_dir: Path) -> subprocess.CompletedProcess:
     result = _train("--resume", str(run_dir), "--no-progress")
     assert result.returncode == 0, result.stderr
     steps = [int(r["live_steps"]) for r in _rows(run_dir)]
     assert steps == [128, 256, 384, 512]  # no row lost, none twice
     assert (run_dir / "metrics.csv").read_text().count("live_steps") == 1
     assert torch.load(run_dir / "final.pt", weights_only=True)["live_steps"] == 512
+    return result
+
+
+def test_sigkill_then_resume_gives_one_continuous_metrics_csv(tmp_path):
+    run_dir = tmp_path / "killed"
+    _train_and_kill(run_dir)
+    _resume_gives_one_continuous_metrics_csv(run_dir)
+
+
+def test_sigkill_then_resume_with_a_corrupt_latest_falls_back_to_the_previous_checkpoint(tmp_path):
+    run_dir = tmp_path / "corrupt"
+    _train_and_kill(run_dir)
+    latest = run_dir / "checkpoints" / "latest.pt"
+    assert (run_dir / "checkpoints" / "previous.pt").exists()
+    latest.write_bytes(latest.read_bytes()[:1000])  # a disk fault or a copy cut short
+    result = _resume_gives_one_continuous_metrics_csv(run_dir)
+    assert str(latest) in result.stderr and "resuming from the previous checkpoint" in result.stderr
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_it_over(tmp_path):
