@@ -52,9 +52,24 @@ def check_output_path(path, option: str) -> Path:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise UsageError(f"{option} {path}: cannot make its folder: {exc.strerror or exc}") from None
-    if not os.access(path.parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
-        raise UsageError(f"{option} {path}: not writable")
+    problem = writable_folder_problem(path.parent)
+    if problem is None and path.exists() and not os.access(path, os.W_OK):
+        problem = "the file is not writable"
+    if problem:
+        raise UsageError(f"{option} {path}: {problem}")
     return path
+
+
+def writable_folder_problem(folder) -> str | None:
+    """Why no file can be made in ``folder``, or None. Tried for real: os.access says yes to
+    root on a read-only mount or /proc."""
+    import tempfile
+
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".sipp-pomdp-probe-"):
+            return None
+    except OSError as exc:
+        return f"cannot write in {folder}: {exc.strerror or exc}"
 
 
 def one_line(exc: BaseException) -> str:

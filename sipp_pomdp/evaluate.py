@@ -57,9 +57,17 @@ class RandomPolicy:
 def run(args: argparse.Namespace) -> int:
     from sipp_pomdp.agent import load_policy
 
+    from sipp_pomdp.cli import check_output_path
+
     if (args.episodes is not None and args.episodes < 1) or args.num_envs < 1:
         print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
         return 2
+    if args.output:
+        check_output_path(args.output, "--output")  # before the evaluation, not after it
+    if args.task:
+        from sipp_pomdp.envs import resolve_arena
+
+        resolve_arena(args.task)  # a misspelt task fails in one line here, not in an env worker
     if args.source == "random":
         if not (args.task or args.arena or args.atari):
             print("sipp-pomdp evaluate: error: 'random' needs --task, --arena or --atari", file=sys.stderr)

@@ -71,7 +71,13 @@ def run(args: argparse.Namespace) -> int:
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
 
     try:
+        _check_device(args.device)
+        if args.env_workers is not None and args.env_workers < 0:
+            raise RunDirError(f"--env-workers {args.env_workers}: expected 0 (step the envs in this process) or more")
+        if args.video_every < 0:
+            raise RunDirError(f"--video-every {args.video_every}: expected 0 (never) or more live steps")
         config, run_dir, resume = _config_from_args(args)
+        _check_writable(run_dir)
         workers = args.env_workers
         if workers is None:
             workers = min(config["num_envs"], os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else 0
@@ -85,6 +91,32 @@ def run(args: argparse.Namespace) -> int:
 
 class RunDirError(RuntimeError):
     """A run directory that cannot be started or resumed as asked."""
+
+
+def _check_device(device: str) -> None:
+    import torch
+
+    try:
+        torch.device(device)
+    except (RuntimeError, ValueError):
+        raise RunDirError(f"--device {device!r}: not a torch device; expected e.g. cpu, cuda or cuda:1") from None
+    if device.startswith("cuda") and not torch.cuda.is_available():
+        raise RunDirError(f"--device {device}: CUDA is not available here")
+
+
+def _check_writable(run_dir: Path) -> None:
+    """Fail before building anything if the run directory (or the folder it goes in) cannot be written."""
+    folder = Path(run_dir).absolute()
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise RunDirError(f"run directory {run_dir}: {folder} is not a folder")
+    from sipp_pomdp.cli import writable_folder_problem
+
+    checkpoints = Path(run_dir) / "checkpoints"
+    problem = writable_folder_problem(checkpoints if checkpoints.is_dir() else folder)
+    if problem:
+        raise RunDirError(f"run directory {run_dir}: {problem}")
 
 
 def _env_from_args(args) -> tuple[str, str] | None:
@@ -137,9 +169,13 @@ def _check_env_name(kind: str, name: str) -> None:
     """Fail on a misspelt task or game before anything is written."""
     try:
         if kind == "arena":
+            from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
             from sipp_pomdp.envs import resolve_arena
 
-            resolve_arena(name)
+            try:
+                load_arena_config(resolve_arena(name))  # a bad file fails here, not in an env worker
+            except ArenaFileError as exc:
+                raise RunDirError(str(exc)) from None
         else:
             from sipp_pomdp.atari import rom_id
 

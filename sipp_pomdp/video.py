@@ -480,6 +480,18 @@ def run(args: argparse.Namespace) -> int:
     if args.seeds is not None and args.episodes not in (1, len(seeds)):
         print(f"record: --episodes {args.episodes} but {len(seeds)} seeds given", file=sys.stderr)
         return 2
+    if args.fps is not None and not args.fps > 0:
+        print(f"record: --fps {args.fps:g}: expected a positive number of frames per second", file=sys.stderr)
+        return 2
+    for option in ("scale", "overhead_size", "max_steps"):
+        value = getattr(args, option)
+        if value is not None and value < 1:
+            print(f"record: --{option.replace('_', '-')} {value}: expected 1 or more", file=sys.stderr)
+            return 2
+    if args.out:
+        from sipp_pomdp.cli import check_output_path
+
+        check_output_path(args.out, "--out")  # before the episodes are played, not after
     try:
         policy, config = (None, None) if args.policy == "random" else load_recording_policy(args.policy, device=args.device)
         spec = _env_spec(args, config)

@@ -202,6 +202,28 @@ def validate(config: dict) -> None:
         raise ConfigError(f"train.precision must be auto, fp32 or bf16, got {precision!r}")
     if config["seed"] < 0:
         raise ConfigError(f"seed must be >= 0, got {config['seed']}")
+    _validate_env(config["env"])
+
+
+def _whole(value, low: int) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool) and value >= low
+
+
+def _validate_env(env: dict) -> None:
+    """Every env.* field, so a bad one fails here and not inside an env worker."""
+    if env["kind"] != "arena":
+        return
+    # the values sipp_pomdp.arena.env.ArenaEnv takes (not imported here: it loads MuJoCo)
+    checks = {
+        "frame_skip": (lambda v: _whole(v, 1), "a whole number >= 1 (physics frames per agent step)"),
+        "max_steps": (lambda v: v is None or _whole(v, 1), "a whole number >= 1, or null for the arena's own limit"),
+        "frame_stack": (lambda v: _whole(v, 1), "a whole number >= 1 (frames per observation)"),
+        "reward": (lambda v: v in ("binary", "animalai"), "'binary' or 'animalai'"),
+        "quality": (lambda v: v in ("fast", "high"), "'fast' or 'high'"),
+    }
+    for key, (ok, expected) in checks.items():
+        if key in env and not ok(env[key]):
+            raise ConfigError(f"env.{key} must be {expected}, got {env[key]!r}")
 
 
 def config_diff(a: dict, b: dict, prefix: str = "") -> list[str]:
