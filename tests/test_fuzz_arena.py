@@ -115,3 +115,60 @@ def test_any_nesting_loads_or_raises_arena_file_error(text):
 @given(st.text(max_size=300))
 def test_any_text_loads_or_raises_arena_file_error(text):
     _loads_or_refuses(text)
+
+
+# --------------------------------------------------------------------------- the env's arguments
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+actions = st.one_of(
+    st.integers(-2**70, 2**70), st.integers(0, 8), st.floats(allow_nan=True), st.booleans(), st.none(),
+    st.text(max_size=3), st.lists(st.integers(0, 8), max_size=3), st.complex_numbers(),
+    st.sampled_from([np.int64(3), np.uint8(8), np.int32(-1), np.float32(2.0), np.bool_(True), np.array(4),
+                     np.array(4.0), np.array([1, 2]), np.array([[3]]), np.array("3"), 3.0, "3", b"3"]),
+)
+seeds = st.one_of(st.integers(-2**70, 2**70), st.none(), st.floats(), st.booleans(), st.text(max_size=3),
+                  st.sampled_from([np.int64(5), np.uint32(7), np.float64(1.0), [1, 2]]))
+
+
+@pytest.fixture(scope="module")
+def goal_env():
+    from sipp_pomdp.arena.env import ArenaEnv
+
+    env = ArenaEnv("goal")
+    env.reset(seed=0)
+    yield env
+    env.close()
+
+
+def _is_valid_action(a) -> bool:
+    if isinstance(a, np.ndarray):
+        return a.shape == () and a.dtype.kind in "iu" and 0 <= a[()] < 9
+    return isinstance(a, (int, np.integer)) and not isinstance(a, (bool, np.bool_)) and 0 <= a < 9
+
+
+@settings(max_examples=200, deadline=2000, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(action=actions)
+def test_any_action_steps_or_is_refused_naming_the_action(goal_env, action):
+    try:
+        obs, *_, terminated, truncated, _ = goal_env.step(action)
+    except (ValueError, TypeError) as exc:
+        assert not _is_valid_action(action)
+        assert "action" in str(exc) and len(str(exc)) < 200
+        return
+    assert _is_valid_action(action) and obs.shape == (84, 84, 3)
+    if terminated or truncated:
+        goal_env.reset()
+
+
+@settings(max_examples=100, deadline=2000, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(seed=seeds)
+def test_any_seed_resets_or_is_refused_naming_the_seed(goal_env, seed):
+    valid = seed is None or (isinstance(seed, (int, np.integer)) and not isinstance(seed, bool) and seed >= 0)
+    try:
+        obs, _ = goal_env.reset(seed=seed)
+    except (ValueError, TypeError) as exc:
+        assert not valid and "seed" in str(exc)
+        return
+    assert valid and obs.shape == (84, 84, 3)

@@ -31,7 +31,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     run.add_argument("--lenient", action="store_true")
 
 
-MAX_VIEW_SIZE = 4096  # pixels per view of `arena show` (a 4096x8192 RGB image is 100 MB)
 
 
 def arena_files(paths) -> list[Path]:
@@ -93,10 +92,11 @@ def _show(args) -> int:
     from sipp_pomdp.arena.config import load_arena_config
     from sipp_pomdp.arena.env import ArenaEnv
     from sipp_pomdp.cli import UsageError, check_output_path
+    from sipp_pomdp.arena.world import MAX_RENDER_SIZE
     from sipp_pomdp.envs import resolve_arena
 
-    if not 8 <= args.size <= MAX_VIEW_SIZE:
-        raise UsageError(f"--size {args.size}: expected 8 to {MAX_VIEW_SIZE} pixels")
+    if not 8 <= args.size <= MAX_RENDER_SIZE:
+        raise UsageError(f"--size {args.size}: expected 8 to {MAX_RENDER_SIZE} pixels")
     out = check_output_path(args.out, "--out")
     config = load_arena_config(resolve_arena(args.path), lenient=args.lenient)
     if args.arena_index is not None and not 0 <= args.arena_index < len(config.arenas):

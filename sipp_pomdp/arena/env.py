@@ -7,11 +7,20 @@ Reward ``animalai``: Animal-AI's scoring (ARENAS.md). ``info`` always holds
 ``success``, ``agent_pos`` and ``goal_pos`` (in the arena file's coordinates:
 x, y up, z), ``score`` (the Animal-AI score so far), ``arena_index`` and, at
 the end of an episode whose arena sets a pass mark, ``passed``.
+
+Misuse is refused with a clear error, not cast or carried on: an action must
+be an integer in 0..8 (Python or NumPy integer, or a 0-d integer array; not a
+float, bool or string); a seed an integer >= 0; ``step`` after the episode
+ended needs a ``reset``; a closed env stays closed; ``render_size`` is at most
+``MAX_RENDER_SIZE`` pixels. An env pickles at any time (its GL context is made
+again where it is unpickled). An env is not thread-safe: its GL context belongs
+to the thread that first reset it, and a call from any other thread raises.
 """
 
 from __future__ import annotations
 
 import math
+import threading
 from pathlib import Path
 
 import gymnasium
@@ -22,7 +31,7 @@ from gymnasium import spaces
 from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
 from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
 from sipp_pomdp.arena.world import (
-    AGENT_RADIUS, AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS, World, build_world, initial_yaw,
+    AGENT_RADIUS, AGENT_SPEED, AGENT_TURN_RATE, FRAME_SUBSTEPS, MAX_RENDER_SIZE, World, build_world, initial_yaw,
 )
 
 # Discrete(9) = [none, forward, backward] x [none, right, left], flattened row-major.
@@ -78,6 +87,8 @@ class ArenaEnv(gymnasium.Env):
             raise ValueError(f"render_view must be 'first_person' or 'overhead', got {render_view!r}")
         if frame_skip < 1 or size < 8:
             raise ValueError("frame_skip must be >= 1 and size >= 8")
+        _check_size(size, "size")
+        _check_size(render_size, "render_size")
         if isinstance(arena, ArenaConfig):
             self.config = arena
         else:
@@ -103,6 +114,65 @@ class ArenaEnv(gymnasium.Env):
         self.world: World | None = None
         self.data: mujoco.MjData | None = None
         self.arena_index = 0
+        self._ended = False  # the episode terminated or was truncated: step() needs a reset()
+        self._closed = False
+        self._owner: int | None = None  # the thread whose GL context this env renders with
+
+    # ------------------------------------------------------------------ misuse
+
+    def _check_usable(self, call: str) -> None:
+        """Refuse a closed env and a call from a thread other than the GL context's."""
+        if self._closed:
+            raise RuntimeError(f"{call}() on a closed ArenaEnv; make a new one")
+        thread = threading.get_ident()
+        if self._owner is None:
+            self._owner = thread
+        elif thread != self._owner:
+            raise RuntimeError(f"{call}() from another thread: an ArenaEnv is not thread-safe (its GL context "
+                               "belongs to the thread that first reset it); give each thread its own env")
+
+    def _check_step(self, action) -> int:
+        """The action as an int in 0..8 (Gymnasium's Discrete.contains, bools refused), or a clear error."""
+        self._check_usable("step")
+        if self.world is None:
+            raise RuntimeError("call reset() before step()")
+        if self._ended:
+            raise RuntimeError("the episode has ended (terminated or truncated); call reset() before step()")
+        if isinstance(action, np.ndarray):
+            if action.shape != ():
+                raise ValueError(f"action must be one integer in 0..8, got an array of shape {action.shape}")
+            action = action[()]
+        if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)):
+            shown = repr(action) if isinstance(action, (bool, np.bool_, float, np.floating)) else type(action).__name__
+            raise TypeError(f"action must be an integer in 0..8, got {shown}")
+        if not 0 <= action < 9:
+            raise ValueError(f"action must be in 0..8, got {int(action)}")
+        self._ensure_renderer()
+        return int(action)
+
+    def _check_reset(self, seed) -> int | None:
+        """The seed as a Python int (Gymnasium refuses NumPy's), or a clear error."""
+        self._check_usable("reset")
+        if seed is not None and (isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer))):
+            raise TypeError(f"seed must be None or an integer >= 0, got {type(seed).__name__}")
+        if seed is not None and seed < 0:
+            raise ValueError(f"seed must be None or an integer >= 0, got {seed}")
+        return None if seed is None else int(seed)
+
+    def _ensure_renderer(self) -> None:
+        """The GL context and assets, made again in a process this env was unpickled into."""
+        if self._renderer is None and self.world is not None:
+            from sipp_pomdp.arena.renderer import ArenaRenderer
+
+            model = self.world.model
+            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight)
+            self._renderer.set_model(model)
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["_renderer"] = None  # GL lives in one process and thread; it is made again on first use
+        state["_owner"] = None
+        return state
 
     # ------------------------------------------------------------------ episode
 
@@ -124,6 +194,7 @@ class ArenaEnv(gymnasium.Env):
         return index
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        seed = self._check_reset(seed)
         super().reset(seed=seed)
         self.arena_index = self._choose_arena(seed is not None, options)
         arena = self.config.arenas[self.arena_index]
@@ -150,14 +221,11 @@ class ArenaEnv(gymnasium.Env):
         self._eaten = np.zeros(len(self.world.goals), dtype=bool)
         self._multi_left = sum(g.multi and g.reward > 0 for g in self.world.goals)
         self._success = False
+        self._ended = False
         return self._observe(), self._info(done=False)
 
     def step(self, action):
-        if self.world is None:
-            raise RuntimeError("call reset() before step()")
-        action = int(action)
-        if not 0 <= action < 9:
-            raise ValueError(f"action must be in 0..8, got {action}")
+        action = self._check_step(action)
         move, turn = MOVES[action // 3], TURNS[action % 3]
         model, data = self.world.model, self.data
         yaw_adr = self.world.agent_qpos[3]
@@ -181,6 +249,7 @@ class ArenaEnv(gymnasium.Env):
             reward = 1.0 if (terminated and self._success) else 0.0
         else:
             reward = self._score - score_before
+        self._ended = terminated or truncated
         return self._observe(), reward, terminated, truncated, self._info(done=terminated or truncated)
 
     def _touch_goals_and_zones(self) -> bool:
@@ -249,12 +318,12 @@ class ArenaEnv(gymnasium.Env):
         return self.render_first_person(self.render_size)
 
     def render_first_person(self, size: int = 256) -> np.ndarray:
+        self._check_render(size, "render_first_person")
         return self._renderer.render(self.data, self.world.eye_camera, size, size, eye=True)
 
     def render_overhead(self, size: int = 256) -> np.ndarray:
         """Top-down orthographic view of the whole 40 x 40 arena (1 unit of margin)."""
-        if self.world is None:
-            raise RuntimeError("call reset() before render_overhead()")
+        self._check_render(size, "render_overhead")
         return self._renderer.render(self.data, self.world.overhead_camera, size, size)
 
     @staticmethod
@@ -305,8 +374,25 @@ class ArenaEnv(gymnasium.Env):
             "steps": int(self._steps),
         }
 
+    def _check_render(self, size: int, call: str) -> None:
+        self._check_usable(call)
+        if self.world is None:
+            raise RuntimeError(f"call reset() before {call}()")
+        _check_size(size, "size")
+        self._ensure_renderer()
+
     def close(self):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+        self._closed = True
         super().close()
+
+
+def _check_size(size, name: str) -> None:
+    """Image sizes are whole pixels up to the offscreen buffer (a 100000-pixel view would ask for 28 GiB)."""
+    if isinstance(size, (bool, np.bool_)) or not isinstance(size, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer number of pixels, got {type(size).__name__}")
+    if not 1 <= size <= MAX_RENDER_SIZE:
+        raise ValueError(f"{name} must be 1 to {MAX_RENDER_SIZE} pixels (sipp_pomdp.arena.world.MAX_RENDER_SIZE), "
+                         f"got {size}")
