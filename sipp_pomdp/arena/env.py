@@ -165,7 +165,8 @@ class ArenaEnv(gymnasium.Env):
             from sipp_pomdp.arena.renderer import ArenaRenderer
 
             model = self.world.model
-            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight)
+            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight,
+                                           fast_textures=self.quality == "fast")
             self._renderer.set_model(model)
 
     def __getstate__(self):
