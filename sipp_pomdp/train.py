@@ -7,6 +7,7 @@
     RUN/tb/                    TensorBoard events of the same numbers
     RUN/checkpoints/step_*.pt  the network every train.checkpoint_every live steps
     RUN/checkpoints/latest.pt  the full training state of the newest checkpoint
+    RUN/checkpoints/previous.pt  the one before it (resume falls back to it if latest.pt is corrupt)
     RUN/final.pt               the trained network
     RUN/videos/                episodes recorded with --video-every
 
@@ -70,7 +71,13 @@ def run(args: argparse.Namespace) -> int:
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
 
     try:
+        _check_device(args.device)
+        if args.env_workers is not None and args.env_workers < 0:
+            raise RunDirError(f"--env-workers {args.env_workers}: expected 0 (step the envs in this process) or more")
+        if args.video_every < 0:
+            raise RunDirError(f"--video-every {args.video_every}: expected 0 (never) or more live steps")
         config, run_dir, resume = _config_from_args(args)
+        _check_writable(run_dir)
         workers = args.env_workers
         if workers is None:
             workers = min(config["num_envs"], os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else 0
@@ -84,6 +91,32 @@ def run(args: argparse.Namespace) -> int:
 
 class RunDirError(RuntimeError):
     """A run directory that cannot be started or resumed as asked."""
+
+
+def _check_device(device: str) -> None:
+    import torch
+
+    try:
+        torch.device(device)
+    except (RuntimeError, ValueError):
+        raise RunDirError(f"--device {device!r}: not a torch device; expected e.g. cpu, cuda or cuda:1") from None
+    if device.startswith("cuda") and not torch.cuda.is_available():
+        raise RunDirError(f"--device {device}: CUDA is not available here")
+
+
+def _check_writable(run_dir: Path) -> None:
+    """Fail before building anything if the run directory (or the folder it goes in) cannot be written."""
+    folder = Path(run_dir).absolute()
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        raise RunDirError(f"run directory {run_dir}: {folder} is not a folder")
+    from sipp_pomdp.cli import writable_folder_problem
+
+    checkpoints = Path(run_dir) / "checkpoints"
+    problem = writable_folder_problem(checkpoints if checkpoints.is_dir() else folder)
+    if problem:
+        raise RunDirError(f"run directory {run_dir}: {problem}")
 
 
 def _env_from_args(args) -> tuple[str, str] | None:
@@ -136,9 +169,13 @@ def _check_env_name(kind: str, name: str) -> None:
     """Fail on a misspelt task or game before anything is written."""
     try:
         if kind == "arena":
+            from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
             from sipp_pomdp.envs import resolve_arena
 
-            resolve_arena(name)
+            try:
+                load_arena_config(resolve_arena(name))  # a bad file fails here, not in an env worker
+            except ArenaFileError as exc:
+                raise RunDirError(str(exc)) from None
         else:
             from sipp_pomdp.atari import rom_id
 
@@ -320,7 +357,7 @@ def _checkpoint(ppo, config: dict, run_dir: Path, extra: dict, periodic: bool) -
         checkpoint.save({**meta, "kind": "model", "model": ppo.model.state_dict()},
                         run_dir / "checkpoints" / f"step_{ppo.live_steps:09d}.pt")
     checkpoint.save({**meta, "kind": "training_state", "ppo": ppo.state_dict()},
-                    run_dir / "checkpoints" / "latest.pt")
+                    run_dir / "checkpoints" / "latest.pt", keep_previous=run_dir / "checkpoints" / "previous.pt")
 
 
 def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int):
@@ -360,7 +397,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         print(f"sipp-pomdp train: {run_dir.name}: precision {tcfg['precision']} ({why})", file=sys.stderr)
 
     state = None
-    restart_in_place = resume and not (run_dir / "checkpoints" / "latest.pt").exists()
+    restart_in_place = resume and not checkpoint.training_state_exists(run_dir / "checkpoints")
     if restart_in_place:  # killed before its first checkpoint, so before any metrics row: start over
         stored = read_run_config(run_dir)
         if _same_but_budget(stored, config):
@@ -371,7 +408,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         torch.manual_seed(config["seed"])
     elif resume:
         stored = read_run_config(run_dir)
-        state = checkpoint.load(run_dir / "checkpoints" / "latest.pt")
+        state = checkpoint.load_training_state(
+            run_dir / "checkpoints", say=lambda m: print(f"sipp-pomdp train: {m}", file=sys.stderr))
         # the budget may differ: --resume --steps changes it, and a run killed after it did so
         # still has the old budget in its last checkpoint
         diff = _same_but_budget(stored, state["config"]) or _same_but_budget(stored, config)
