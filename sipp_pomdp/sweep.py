@@ -82,15 +82,9 @@ _GridLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _co
 
 def sweeps_dir() -> Path:
     """The folder of shipped grids, from a wheel or an editable checkout."""
-    try:
-        from importlib.resources import files
+    from sipp_pomdp.envs import data_dir  # the one lookup of shipped data folders
 
-        folder = Path(str(files("sipp_pomdp.sweeps_data")))
-        if folder.is_dir():
-            return folder
-    except (ModuleNotFoundError, TypeError):
-        pass
-    return Path(__file__).resolve().parents[1] / "sweeps"
+    return data_dir("sweeps")
 
 
 def find_grid(name_or_path: str) -> Path:
