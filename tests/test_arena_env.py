@@ -104,13 +104,20 @@ def test_renderer_is_kept_across_resets_and_steps_do_not_leak():
 
     env = ArenaEnv(sipp_pomdp.envs.resolve_arena("goal_behind_wall"))
     env.reset(seed=0)
-    for _ in range(300):
-        env.step(env.action_space.sample())
+    env.action_space.seed(0)
+
+    def random_steps(n):
+        # A random walk can reach the (randomly placed) goal: an ended episode restarts.
+        for _ in range(n):
+            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+            if terminated or truncated:
+                env.reset()
+
+    random_steps(300)
     base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     for episode in range(30):
         env.reset()
-        for _ in range(100):
-            env.step(env.action_space.sample())
+        random_steps(100)
     grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - base) / 1024
     assert env._renderer.contexts_built == 1  # same meshes and textures: no new MjrContext
     assert grown_mb < 20, f"resident memory grew {grown_mb:.1f} MB over 3000 steps and 30 resets"
