@@ -6,27 +6,15 @@ A task is named by its file stem in the packaged ``arenas/`` folder (``goal``,
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 
 import gymnasium
 
+from sipp_pomdp.data import data_dir
 from sipp_pomdp.registration import ARENA_ID, TASK_IDS
 
 TASKS = dict(TASK_IDS)
 FRAME_STACK = 4
-
-
-def data_dir(kind: str) -> Path:
-    """The folder of shipped data files: ``arenas`` or ``agents``.
-
-    In a source checkout (or an editable install) that is the top-level folder;
-    in a wheel it is the package ``sipp_pomdp.<kind>_data``.
-    """
-    checkout = Path(__file__).resolve().parents[1] / kind
-    if checkout.is_dir():
-        return checkout
-    return Path(str(resources.files(f"sipp_pomdp.{kind}_data")))
 
 
 def packaged_arenas() -> dict[str, Path]:

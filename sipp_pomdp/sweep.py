@@ -82,7 +82,7 @@ _GridLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _co
 
 def sweeps_dir() -> Path:
     """The folder of shipped grids, from a wheel or an editable checkout."""
-    from sipp_pomdp.envs import data_dir  # the one lookup of shipped data folders
+    from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
 
     return data_dir("sweeps")
 

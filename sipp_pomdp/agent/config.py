@@ -17,6 +17,8 @@ from pathlib import Path
 
 import yaml
 
+from sipp_pomdp.data import data_dir
+
 AGENT_SECTIONS = ("ppo", "replay", "rnd")
 PRESET_KEYS = ("total_steps", "num_envs", "env", "ppo", "replay", "rnd", "train", "overrides")
 ENV_KINDS = ("arena", "atari")
@@ -28,15 +30,7 @@ class ConfigError(ValueError):
 
 def presets_dir() -> Path:
     """The folder of shipped presets, from a wheel or an editable checkout."""
-    try:
-        from importlib.resources import files
-
-        folder = Path(str(files("sipp_pomdp.agents_data")))
-        if folder.is_dir():
-            return folder
-    except (ModuleNotFoundError, TypeError):
-        pass
-    return Path(__file__).resolve().parents[2] / "agents"
+    return data_dir("agents")
 
 
 def available_presets() -> list[str]:
