@@ -29,7 +29,7 @@ import sys
 import time
 from pathlib import Path
 
-from sipp_pomdp.train import read_run_config
+from sipp_pomdp.run.rundir import read_run_config
 
 AGENTS = ("ppo", "sipp_replay")  # the order runs start in: like with like if stopped early
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from make_tasks_strip import approach_goal, join_columns  # docs/ is on the path when run as below
-from sipp_pomdp import video
+from sipp_pomdp.run import record as video
 from sipp_pomdp.envs import TASKS, make_env
 
 SCALE = 3

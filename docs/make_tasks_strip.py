@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sipp_pomdp import video
+from sipp_pomdp.run import record as video
 from sipp_pomdp.arena.scripted import WaypointController, task_route
 from sipp_pomdp.envs import TASKS, make_env
 

@@ -81,6 +81,20 @@ class AtariProtocol:
 MACHADO_PROTOCOL = AtariProtocol()
 
 
+SIPP_GAMES = ("Gravitar", "Venture", "Solaris")  # the paper's hard-exploration games, as it spells them
+
+
+def game_name(name: str) -> str:
+    """A game's display name: 'ALE/Gravitar-v5', 'GravitarNoFrameskip-v4', 'gravitar' -> 'Gravitar'."""
+    base = name.split("/")[-1]
+    for suffix in ("-v5", "-v4", "-v0", "NoFrameskip", "Deterministic"):
+        base = base.replace(suffix, "")
+    for game in SIPP_GAMES:
+        if base.lower() == game.lower():
+            return game
+    return base[:1].upper() + base[1:]
+
+
 def rom_id(game: str) -> str:
     """The ALE ROM id of a game: "Gravitar", "gravitar", "ALE/Gravitar-v5",
     "GravitarNoFrameskip-v4" -> "gravitar"; "MontezumaRevenge" -> "montezuma_revenge"."""

@@ -13,14 +13,16 @@ import os
 import sys
 from pathlib import Path
 
+from sipp_pomdp.files import writable_folder_problem
+
 # command name -> (module, one-line help)
 COMMANDS = {
     "arena": ("sipp_pomdp.arena.cli", "check, show and smoke-run Animal-AI arena files"),
-    "train": ("sipp_pomdp.train", "train an agent on a task, an arena file or an Atari game"),
-    "evaluate": ("sipp_pomdp.evaluate", "success rate / score of a trained agent on fixed seeds"),
-    "record": ("sipp_pomdp.video", "record MP4 videos of episodes, headless"),
-    "report": ("sipp_pomdp.report", "plots and tables from run directories"),
-    "sweep": ("sipp_pomdp.sweep", "train a grid of tasks x agents x seeds, locally or on a Ray cluster"),
+    "train": ("sipp_pomdp.run.train", "train an agent on a task, an arena file or an Atari game"),
+    "evaluate": ("sipp_pomdp.run.evaluate", "success rate / score of a trained agent on fixed seeds"),
+    "record": ("sipp_pomdp.run.record", "record MP4 videos of episodes, headless"),
+    "report": ("sipp_pomdp.run.report", "plots and tables from run directories"),
+    "sweep": ("sipp_pomdp.run.sweep", "train a grid of tasks x agents x seeds, locally or on a Ray cluster"),
     "bench": ("sipp_pomdp.bench", "throughput benchmarks (env, train, atari, peers)"),
 }
 
@@ -58,18 +60,6 @@ def check_output_path(path, option: str) -> Path:
     if problem:
         raise UsageError(f"{option} {path}: {problem}")
     return path
-
-
-def writable_folder_problem(folder) -> str | None:
-    """Why no file can be made in ``folder``, or None. Tried for real: os.access says yes to
-    root on a read-only mount or /proc."""
-    import tempfile
-
-    try:
-        with tempfile.NamedTemporaryFile(dir=folder, prefix=".sipp-pomdp-probe-"):
-            return None
-    except OSError as exc:
-        return f"cannot write in {folder}: {exc.strerror or exc}"
 
 
 def one_line(exc: BaseException) -> str:

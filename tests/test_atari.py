@@ -185,7 +185,7 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
     from sipp_pomdp import atari
     from sipp_pomdp.agent import load_policy
     from sipp_pomdp.agent.config import resolve_config
-    from sipp_pomdp.train import train
+    from sipp_pomdp.run.train import train
 
     full_length_env = atari.make_atari_env
     # 50-step episodes, so that many finish in a short run (and score: random Asterix always does)
@@ -262,7 +262,7 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
     assert not list(run_dir.glob(".*.tmp*"))  # written atomically: no temp file left
 
     # report reads the run as before
-    from sipp_pomdp import report
+    from sipp_pomdp.run import report
 
     assert report.find_run_dirs([tmp_path]) == [run_dir.resolve()]
     loaded_run = report.load_run(run_dir)

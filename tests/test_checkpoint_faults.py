@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from sipp_pomdp import files
 from sipp_pomdp.agent import checkpoint
 from sipp_pomdp.agent.checkpoint import CheckpointError
 
@@ -75,7 +76,7 @@ def test_a_failed_write_removes_the_partial_file_and_says_how_much_was_needed(tm
 
 
 def test_too_little_free_space_is_refused_before_writing(tmp_path, monkeypatch):
-    monkeypatch.setattr(checkpoint.shutil, "disk_usage", lambda p: type("U", (), {"free": 10})())
+    monkeypatch.setattr(files.shutil, "disk_usage", lambda p: type("U", (), {"free": 10})())
     with pytest.raises(CheckpointError, match="it needs [0-9,]+ bytes, 10 are free"):
         checkpoint.save(_state(1), tmp_path / "latest.pt")
     assert list(tmp_path.iterdir()) == []

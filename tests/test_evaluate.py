@@ -10,9 +10,9 @@ import torch
 
 from sipp_pomdp.agent import checkpoint, load_policy
 from sipp_pomdp.agent.config import resolve_config
-from sipp_pomdp.agent.environments import EVAL_SEED_BASE, evaluation_seeds, training_seeds
+from sipp_pomdp.run.envs import EVAL_SEED_BASE, evaluation_seeds, training_seeds
 from sipp_pomdp.agent.networks import ActorCritic
-from sipp_pomdp.evaluate import evaluate, summarize, wilson_interval
+from sipp_pomdp.run.evaluate import evaluate, summarize, wilson_interval
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +82,7 @@ def test_random_atari_baseline_acts_over_the_games_minimal_action_set():
     uniform over the actions the agents choose from, and reproducible by seed."""
     import numpy as np
 
-    from sipp_pomdp.evaluate import RandomPolicy, _random_atari_policy
+    from sipp_pomdp.run.evaluate import RandomPolicy, _random_atari_policy
 
     assert _random_atari_policy("Gravitar").num_actions == 18
     pong = _random_atari_policy("Pong")

@@ -4,7 +4,7 @@ import csv
 
 import pytest
 
-from sipp_pomdp.train import BASE_COLUMNS, RunDirError, _truncate_metrics
+from sipp_pomdp.run.rundir import BASE_COLUMNS, RunDirError, truncate_metrics
 
 
 def test_an_older_metrics_file_gains_the_new_columns_and_keeps_its_rows(tmp_path):
@@ -17,7 +17,7 @@ def test_an_older_metrics_file_gains_the_new_columns_and_keeps_its_rows(tmp_path
         writer.writeheader()
         writer.writerows(rows)
         f.write("400,1,2\n")  # a row cut short by a kill
-    _truncate_metrics(path, BASE_COLUMNS, live_steps=200)  # the checkpoint was at 200
+    truncate_metrics(path, BASE_COLUMNS, live_steps=200)  # the checkpoint was at 200
     with open(path, newline="") as f:
         kept = list(csv.DictReader(f))
     assert list(kept[0]) == BASE_COLUMNS
@@ -30,4 +30,4 @@ def test_a_metrics_file_of_another_kind_is_refused(tmp_path):
     path = tmp_path / "metrics.csv"
     path.write_text("step,reward\n1,0\n")
     with pytest.raises(RunDirError, match="has columns"):
-        _truncate_metrics(path, BASE_COLUMNS, live_steps=0)
+        truncate_metrics(path, BASE_COLUMNS, live_steps=0)

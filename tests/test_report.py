@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from sipp_pomdp import report
+from sipp_pomdp.run import report
 
 
 def main(argv):

@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from sipp_pomdp.agent.config import resolve_config, with_precision
-from sipp_pomdp.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
+from sipp_pomdp.run.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
 
 TASKS = ["goal", "goal_tunnel"]
 AGENTS = ["ppo", "sipp_replay"]

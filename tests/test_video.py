@@ -5,7 +5,7 @@ import imageio.v3 as iio
 import numpy as np
 import pytest
 
-from sipp_pomdp import video
+from sipp_pomdp.run import record as video
 
 
 def decode(path):

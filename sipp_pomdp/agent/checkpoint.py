@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import io
 import os
-import shutil
 from pathlib import Path
+
+from sipp_pomdp.files import WriteError, atomic_write
 
 FORMAT = 1
 
@@ -25,64 +26,18 @@ class CheckpointError(ValueError):
     """A file that is not a readable sipp-pomdp checkpoint, or one that could not be written."""
 
 
-def _fsync_dir(folder: Path) -> None:
-    dir_fd = os.open(folder, os.O_RDONLY)
-    try:
-        os.fsync(dir_fd)
-    finally:
-        os.close(dir_fd)
-
-
-def _write_tmp(path: Path, data: bytes) -> Path:
-    """``data`` in a fsynced temp file beside ``path``; on any error (a full disk, a read-only
-    folder) the partial temp file is removed and CheckpointError says how much space was needed."""
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        free = shutil.disk_usage(path.parent).free
-    except OSError:
-        free = None
-    try:
-        if free is not None and free < len(data):
-            raise OSError(28, "No space left on device")
-        with open(tmp, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-    except OSError as exc:
-        tmp.unlink(missing_ok=True)
-        space = f"; it needs {len(data):,} bytes" + (f", {free:,} are free there" if free is not None else "")
-        raise CheckpointError(f"cannot write {path}: {exc.strerror or exc}{space}") from None
-    return tmp
-
-
-def atomic_write_bytes(path: Path, write) -> None:
-    """Write through ``write(file)`` (into memory, so the size is known first) to a temp file
-    beside ``path``, fsync, then rename over it: ``path`` is either the old or the new file."""
-    path = Path(path)
-    buffer = io.BytesIO()
-    write(buffer)
-    tmp = _write_tmp(path, buffer.getvalue())
-    os.replace(tmp, path)
-    _fsync_dir(path.parent)
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    atomic_write_bytes(path, lambda f: f.write(text.encode()))
-
-
 def save(obj: dict, path: Path, keep_previous: Path | None = None) -> None:
     """Write ``obj`` to ``path`` atomically; with ``keep_previous``, the file it replaces
-    becomes that one (so the last two are kept)."""
+    becomes that one (so the last two are kept). On any error (a full disk, a read-only
+    folder) no partial file is left and CheckpointError says how much space was needed."""
     import torch
 
-    path = Path(path)
     buffer = io.BytesIO()
     torch.save(obj, buffer)
-    tmp = _write_tmp(path, buffer.getvalue())
-    if keep_previous is not None and path.exists():
-        os.replace(path, keep_previous)  # a kill between the two renames leaves previous.pt: resume reads it
-    os.replace(tmp, path)
-    _fsync_dir(path.parent)
+    try:
+        atomic_write(path, buffer.getvalue(), keep_previous=keep_previous)
+    except WriteError as exc:
+        raise CheckpointError(str(exc)) from None
 
 
 def load(path: Path, map_location="cpu") -> dict:

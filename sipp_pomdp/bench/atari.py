@@ -100,7 +100,7 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
     """Live steps/s of the agent's collect + advantages + update, after one warm-up
     iteration -> (steps/s, torch threads the update used)."""
     from sipp_pomdp.agent.config import resolve_config
-    from sipp_pomdp.agent.environments import make_env_fns, training_seeds
+    from sipp_pomdp.run.envs import make_env_fns, training_seeds
     from sipp_pomdp.agent.ppo import PPO
 
     sets = [f"ppo.n_steps={n_steps}"] if n_steps else []

@@ -24,13 +24,13 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import importlib.util
 import json
 import os
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from functools import partial
@@ -38,6 +38,7 @@ from functools import partial
 import gymnasium  # already loaded: importing sipp_pomdp registers the ids
 import numpy as np
 
+from sipp_pomdp.files import atomic_write
 from sipp_pomdp.registration import TASK_IDS
 
 OURS = tuple(TASK_IDS)
@@ -357,21 +358,12 @@ def format_table(rows: list[dict]) -> str:
 
 
 def write_csv(rows: list[dict], path: str) -> None:
-    """The rows as CSV, written beside the target and moved into place (never half-written)."""
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".peers-", suffix=".csv")
-    try:
-        with os.fdopen(fd, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    """The rows as CSV, never half-written."""
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write(path, text.getvalue())
 
 
 # ------------------------------------------------------------------------- run

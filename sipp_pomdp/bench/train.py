@@ -59,7 +59,7 @@ class Ours:
         import torch
 
         from sipp_pomdp.agent.config import resolve_config, with_precision
-        from sipp_pomdp.agent.environments import make_env_fns, training_seeds
+        from sipp_pomdp.run.envs import make_env_fns, training_seeds
         from sipp_pomdp.agent.ppo import PPO
 
         sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
@@ -205,8 +205,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         from pathlib import Path
 
-        from sipp_pomdp.agent.checkpoint import atomic_write_text
+        from sipp_pomdp.files import atomic_write
 
-        atomic_write_text(Path(args.json), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
+        atomic_write(Path(args.json), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
                                                        "results": results}, indent=2) + "\n")
     return 0

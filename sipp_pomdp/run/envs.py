@@ -13,10 +13,22 @@ from __future__ import annotations
 import functools
 from typing import Callable
 
+import gymnasium as gym
 import numpy as np
 
+from sipp_pomdp.atari import make_atari_env
+from sipp_pomdp.envs import FRAME_STACK
+from sipp_pomdp.envs import make_env as make_arena_env
+
 EVAL_SEED_BASE = 2**31
-ARENA_KWARGS = ("frame_skip", "decision_period", "max_steps", "reward", "quality", "arena_index", "lenient")
+# The keys of a config's env section that are ArenaEnv keyword arguments (train, evaluate and record
+# all pass these; frame_stack is the wrapper's; a key set to null is left at ArenaEnv's default).
+ENV_KEYS = ("frame_skip", "decision_period", "size", "reward", "max_steps", "quality", "arena_index", "lenient")
+
+
+def arena_kwargs(env_config: dict) -> dict:
+    """The ArenaEnv keyword arguments of a config's env section."""
+    return {k: env_config[k] for k in ENV_KEYS if env_config.get(k) is not None}
 
 
 def make_env(env_config: dict, render_mode: str | None = None):
@@ -24,16 +36,10 @@ def make_env(env_config: dict, render_mode: str | None = None):
     factories pickle into env worker processes)."""
     kind, name = env_config["kind"], env_config["name"]
     if kind == "arena":
-        import gymnasium as gym
-
-        from sipp_pomdp.envs import make_env as make_arena_env
-
-        kwargs = {k: env_config[k] for k in ARENA_KWARGS if k in env_config}
-        env = make_arena_env(name, render_mode=render_mode, **kwargs)
-        return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack", 4), padding_type="reset")
+        env = make_arena_env(name, render_mode=render_mode, **arena_kwargs(env_config))
+        return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack") or FRAME_STACK,
+                                                  padding_type="reset")
     if kind == "atari":
-        from sipp_pomdp.atari import make_atari_env
-
         return make_atari_env(name)
     raise ValueError(f"unknown env kind {kind!r}; expected 'arena' or 'atari'")
 

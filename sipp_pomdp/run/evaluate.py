@@ -15,7 +15,19 @@ import argparse
 import json
 import math
 import sys
+import warnings
 from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from sipp_pomdp.agent import load_policy
+from sipp_pomdp.arena.cli import arena_files  # -> sipp_pomdp.arena.files when the arena's move lands
+from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
+from sipp_pomdp.atari import game_name, make_atari_env
+from sipp_pomdp.envs import resolve_arena
+from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.envs import evaluation_seeds, make_env_fns
 
 Z95 = 1.959963984540054
 
@@ -41,23 +53,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 class RandomPolicy:
-    """Uniform random actions over ``num_actions`` (the arenas' 9 by default),
-    reproducible per episode through ``rngs``."""
+    """Uniform random actions over ``num_actions`` (the arenas' 9 by default); has the act() of a
+    loaded policy, reproducible per episode through ``rngs`` (one generator per row)."""
 
-    def __init__(self, num_actions: int = 9):
+    def __init__(self, num_actions: int = 9, seed: int | None = 0):
         self.num_actions = num_actions
+        self.rng = np.random.default_rng(seed)
 
-    def act(self, obs, deterministic: bool = False, rngs=None):
-        import numpy as np
-
-        rngs = rngs or [np.random.default_rng() for _ in range(len(obs))]
+    def act(self, obs, deterministic: bool = False, rngs=None) -> np.ndarray:
+        if rngs is None:
+            return self.rng.integers(self.num_actions, size=len(obs))
         return np.array([int(r.integers(self.num_actions)) for r in rngs])
 
 
 def run(args: argparse.Namespace) -> int:
-    from sipp_pomdp.agent import load_policy
-
-    from sipp_pomdp.cli import check_output_path
+    from sipp_pomdp.cli import check_output_path  # cli imports this module: a real cycle
 
     if (args.episodes is not None and args.episodes < 1) or args.num_envs < 1:
         print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
@@ -65,8 +75,6 @@ def run(args: argparse.Namespace) -> int:
     if args.output:
         check_output_path(args.output, "--output")  # before the evaluation, not after it
     if args.task:
-        from sipp_pomdp.envs import resolve_arena
-
         resolve_arena(args.task)  # a misspelt task fails in one line here, not in an env worker
     if args.source == "random":
         if not (args.task or args.arena or args.atari):
@@ -91,9 +99,7 @@ def run(args: argparse.Namespace) -> int:
         if env_config["kind"] != "atari":
             print("sipp-pomdp evaluate: error: --atari only for agents trained on Atari", file=sys.stderr)
             return 2
-        from sipp_pomdp.report import atari_game_name
-
-        if atari_game_name(env_config["name"]) != atari_game_name(args.atari):
+        if game_name(env_config["name"]) != game_name(args.atari):
             print(f"sipp-pomdp evaluate: error: the agent was trained on {env_config['name']}, not {args.atari} "
                   f"(its action set belongs to its game)", file=sys.stderr)
             return 2
@@ -102,8 +108,6 @@ def run(args: argparse.Namespace) -> int:
             print("sipp-pomdp evaluate: error: --task/--arena only for agents trained on arenas", file=sys.stderr)
             return 2
     if args.arena:
-        from sipp_pomdp.arena.cli import arena_files
-
         files = arena_files(args.arena)
         if not files:
             print(f"sipp-pomdp evaluate: error: no arena files in {' '.join(args.arena)}", file=sys.stderr)
@@ -116,16 +120,12 @@ def run(args: argparse.Namespace) -> int:
     result = evaluate(policy, env_config, args.episodes or 100, args.num_envs, args.deterministic, progress=True)
     print(format_result(result, args.source))
     if args.output:
-        from sipp_pomdp.agent.checkpoint import atomic_write_text
-
-        atomic_write_text(Path(args.output), json.dumps(result, indent=2) + "\n")
+        atomic_write(Path(args.output), json.dumps(result, indent=2) + "\n")
     return 0
 
 
 def _random_atari_policy(game: str) -> RandomPolicy:
     """Uniform actions over ``game``'s minimal action set (what the agents choose from)."""
-    from sipp_pomdp.atari import make_atari_env
-
     env = make_atari_env(game)
     try:
         return RandomPolicy(int(env.action_space.n))
@@ -135,10 +135,6 @@ def _random_atari_policy(game: str) -> RandomPolicy:
 
 def _run_competition(policy, env_config: dict, files, args) -> int:
     """Every arena of every file, scored against its pass mark: the competition's pass rate."""
-    import warnings
-
-    from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
-
     per_arena = args.episodes or 1
     # Animal-AI scoring and each arena's own time limit, whatever the agent trained with.
     env_config = {**env_config, "reward": "animalai", "max_steps": None}
@@ -169,9 +165,7 @@ def _run_competition(policy, env_config: dict, files, args) -> int:
     print(f"\npass rate: {passed_total}/{played} = {passed_total / max(played, 1):.3f} over {len(rows)} arenas in "
           f"{len(files) - len(failures)} files; {len(failures)} files failed to load")
     if args.output:
-        from sipp_pomdp.agent.checkpoint import atomic_write_text
-
-        atomic_write_text(Path(args.output), json.dumps({"arenas": rows, "failures": [
+        atomic_write(Path(args.output), json.dumps({"arenas": rows, "failures": [
             {"file": str(f), "error": e} for f, e in failures], "pass_rate": passed_total / max(played, 1)},
             indent=2) + "\n")
     return 1 if failures else 0
@@ -191,11 +185,6 @@ def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, floa
 def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, deterministic: bool = False,
              progress: bool = False) -> dict:
     """Play ``episodes`` episodes with the fixed evaluation seeds -> results and summary."""
-    import numpy as np
-    from tqdm import tqdm
-
-    from sipp_pomdp.agent.environments import evaluation_seeds, make_env_fns
-
     seeds = evaluation_seeds(episodes)
     envs = [fn() for fn in make_env_fns(env_config, min(num_envs, episodes))]
     results: list[dict | None] = [None] * episodes
@@ -244,8 +233,6 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
 
 
 def summarize(results: list[dict], env_config: dict, deterministic: bool) -> dict:
-    import numpy as np
-
     n = len(results)
     summary = {"env": env_config["name"], "episodes": n, "deterministic": deterministic,
                "seeds": [results[0]["seed"], results[-1]["seed"]]}

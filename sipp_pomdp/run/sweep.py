@@ -355,7 +355,7 @@ def last_live_steps(run_dir: Path) -> int:
 
 def plan(cells: list[Cell]) -> dict[str, str]:
     """Each cell's state: new, resume or done; refuses (GridError) run directories that conflict."""
-    from sipp_pomdp.train import RunDirError, _new_budget, _same_but_budget, read_run_config
+    from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
 
     states, conflicts = {}, []
     for cell in cells:
@@ -370,10 +370,10 @@ def plan(cells: list[Cell]) -> dict[str, str]:
         asked = cell.config
         if asked["train"].get("precision") == "auto":  # a run records what auto decided (on its machine)
             asked = {**asked, "train": {**asked["train"], "precision": stored["train"].get("precision", "fp32")}}
-        diff = _same_but_budget(stored, asked)
+        diff = same_but_budget(stored, asked)
         if not diff and stored["total_steps"] != cell.config["total_steps"]:
             try:
-                _new_budget(stored, cell.config["total_steps"], run_dir)
+                new_budget(stored, cell.config["total_steps"], run_dir)
             except RunDirError as exc:
                 diff = [f"total_steps: {stored['total_steps']!r} -> {cell.config['total_steps']!r} ({exc})"]
         if diff:
@@ -683,9 +683,9 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
         except (ConnectionError, ValueError, RuntimeError) as exc:
             raise GridError(f"cannot start or reach Ray{f' at {address}' if address else ''}: {exc}") from None
     token = uuid.uuid4().hex
-    from sipp_pomdp.agent.checkpoint import atomic_write_text
+    from sipp_pomdp.files import atomic_write
 
-    atomic_write_text(out / TOKEN_FILE, token + "\n")
+    atomic_write(out / TOKEN_FILE, token + "\n")
     remote = ray.remote(num_cpus=cores_per_run, num_gpus=gpus_per_run, max_retries=retries)(ray_train)
     device = "cuda" if gpus_per_run else "cpu"
     todo = [c for c in cells if states[c.name] != "done"]
@@ -724,7 +724,7 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
 
 def write_reports(cells: list[Cell], out: Path) -> list[Path]:
     """`report` on the sweep folder: one per set variant (OUT/report, or OUT/report/VARIANT)."""
-    from sipp_pomdp.report import ReportError, make_atari_report, make_report
+    from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
 
     make = make_atari_report if cells[0].env_kind == "atari" else make_report
     variants = list(dict.fromkeys(c.variant for c in cells))

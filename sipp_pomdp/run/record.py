@@ -25,14 +25,23 @@ so each video costs the episode and its encoding, nothing else.
 from __future__ import annotations
 
 import argparse
+import inspect
 import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+import cv2
+import imageio.v2 as imageio
 import numpy as np
+from gymnasium.wrappers import TimeLimit
 
-FRAME_STACK = 4  # as the vector envs stack frames, unless a run's config says otherwise
+from sipp_pomdp.agent import load_policy
+from sipp_pomdp.envs import FRAME_STACK, TASKS
+from sipp_pomdp.files import move_into_place, temp_beside
+from sipp_pomdp.run.envs import arena_kwargs, make_env
+from sipp_pomdp.run.evaluate import RandomPolicy
+
 TRAIL_COLOR = (255, 90, 0)
 AGENT_COLOR = (255, 255, 255)
 OUTLINE_COLOR = (0, 0, 0)
@@ -43,7 +52,6 @@ DEFAULT_ARENA_FPS = 25
 DEFAULT_ATARI_FPS = 30  # two times real time at frame-skip 4 (60 Hz / 4 = 15 agent steps/s)
 DEFAULT_ARENA_SCALE = 4  # 84 -> 336 pixels
 DEFAULT_ATARI_SCALE = 3  # 210x160 -> 630x480 pixels
-ENV_KWARGS = ("frame_skip", "decision_period", "size", "reward", "max_steps", "quality")  # config env keys make_env takes
 
 
 # --------------------------------------------------------------------------- frame composition
@@ -74,8 +82,6 @@ def pad_even(image: np.ndarray) -> np.ndarray:
 
 def text_bar(text: str, width: int, height: int = 28) -> np.ndarray:
     """A dark bar with one line of text, shrunk to fit the width."""
-    import cv2
-
     bar = np.full((height, width, 3), BAR_COLOR, dtype=np.uint8)
     font, thickness = cv2.FONT_HERSHEY_SIMPLEX, 1
     scale = 0.5 * height / 28
@@ -93,8 +99,6 @@ def draw_overhead(overhead: np.ndarray, trail: list[tuple[int, int]], goal: tupl
 
     ``heading``: degrees clockwise from up (+z in arena files), as ``agent_rotation``.
     """
-    import cv2
-
     image = np.ascontiguousarray(overhead.copy())
     size = image.shape[0]
     radius = max(3, size // 60)
@@ -150,16 +154,13 @@ class Mp4Writer:
     """H.264 / yuv420p MP4 through imageio-ffmpeg; the file appears only when closed without error."""
 
     def __init__(self, path: str | Path, fps: float, crf: int = 18):
-        import imageio.v2 as imageio
-
         self.path = Path(path)
         if self.path.suffix.lower() != ".mp4":
             raise ValueError(f"{self.path}: the video file must end in .mp4")
         if fps <= 0:
             raise ValueError(f"fps must be positive, got {fps}")
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        # A hidden name beside the target (same file system, so the rename is atomic), ending in .mp4 for ffmpeg.
-        self._tmp = str(self.path.with_name(f".{self.path.stem}.tmp{os.getpid()}.mp4"))
+        self._tmp = str(temp_beside(self.path))  # ends in .mp4, for ffmpeg
         self.frames = 0
         self.shape: tuple[int, ...] | None = None
         self._writer = imageio.get_writer(
@@ -184,7 +185,7 @@ class Mp4Writer:
     def close(self, keep: bool = True) -> None:
         self._writer.close()
         if keep and self.frames:
-            os.replace(self._tmp, self.path)
+            move_into_place(self._tmp, self.path)
         elif os.path.exists(self._tmp):
             os.unlink(self._tmp)
 
@@ -204,14 +205,14 @@ class EnvSpec:
 
     kind: str
     name: str
-    kwargs: tuple = ()  # (key, value) pairs for make_env
+    kwargs: tuple = ()  # (key, value) pairs of ArenaEnv keyword arguments (run.envs.ENV_KEYS), and max_steps
     frame_stack: int = FRAME_STACK
 
     @classmethod
     def from_config(cls, config: dict) -> "EnvSpec":
         """The env of a run's config.yaml (`env: {kind, name, frame_skip, ..., frame_stack}`)."""
         env = config["env"]
-        kwargs = tuple((k, env[k]) for k in ENV_KWARGS if env.get(k) is not None) if env["kind"] == "arena" else ()
+        kwargs = tuple(arena_kwargs(env).items()) if env["kind"] == "arena" else ()
         return cls(kind=env["kind"], name=str(env["name"]), kwargs=kwargs,
                    frame_stack=int(env.get("frame_stack") or FRAME_STACK))
 
@@ -220,40 +221,16 @@ class EnvSpec:
         return Path(self.name).stem if self.name.endswith((".yaml", ".yml")) else self.name
 
 
-class RandomPolicy:
-    """Uniformly random actions; has the act() of a loaded policy (``rngs``: one generator per row)."""
-
-    def __init__(self, n_actions: int, seed: int = 0):
-        self.n_actions = n_actions
-        self.rng = np.random.default_rng(seed)
-
-    def act(self, obs_batch: np.ndarray, deterministic: bool = False,
-            rngs: list[np.random.Generator] | None = None) -> np.ndarray:
-        if rngs is None:
-            return self.rng.integers(self.n_actions, size=len(obs_batch))
-        return np.array([rng.integers(self.n_actions) for rng in rngs])
-
-
 def make_recording_env(spec: EnvSpec):
-    """One env whose observation is the frame stack the policy was trained on."""
-    if spec.kind == "arena":
-        from gymnasium.wrappers import FrameStackObservation
-
-        from sipp_pomdp.envs import make_env
-
-        env = make_env(spec.name, **dict(spec.kwargs))
-        return FrameStackObservation(env, spec.frame_stack, padding_type="reset")
-    if spec.kind == "atari":
-        from sipp_pomdp.atari import make_atari_env  # the training protocol, frame for frame
-
-        env = make_atari_env(spec.name)
-        max_steps = dict(spec.kwargs).get("max_steps")
-        if max_steps is not None:
-            from gymnasium.wrappers import TimeLimit
-
-            env = TimeLimit(env, max_episode_steps=int(max_steps))
-        return env
-    raise ValueError(f"unknown env kind {spec.kind!r} (expected 'arena' or 'atari')")
+    """One env whose observation is the frame stack the policy was trained on; on Atari (the
+    training protocol, frame for frame) cut at ``max_steps`` when it is given."""
+    if spec.kind not in ("arena", "atari"):
+        raise ValueError(f"unknown env kind {spec.kind!r} (expected 'arena' or 'atari')")
+    kwargs = dict(spec.kwargs)
+    env = make_env({"kind": spec.kind, "name": spec.name, **kwargs, "frame_stack": spec.frame_stack})
+    if spec.kind == "atari" and kwargs.get("max_steps") is not None:
+        env = TimeLimit(env, max_episode_steps=int(kwargs["max_steps"]))
+    return env
 
 
 def atari_screen(env) -> np.ndarray:
@@ -269,8 +246,6 @@ def load_recording_policy(source: str, env=None, seed: int = 0, device: str = "c
         return RandomPolicy(int(env.action_space.n), seed), None
     if not Path(source).exists():
         raise FileNotFoundError(f"{source}: no such run directory or checkpoint (or say 'random')")
-    from sipp_pomdp.agent import load_policy
-
     return load_policy(source, device=device)
 
 
@@ -331,8 +306,6 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
 def _seeded_act(policy, seed: int):
     """policy.act with its own generator per episode where the policy takes one (``rngs=``), so a
     video is reproducible from its seed and recording during training leaves torch's global RNG alone."""
-    import inspect
-
     if "rngs" not in inspect.signature(policy.act).parameters:
         return lambda obs, deterministic: policy.act(obs, deterministic=deterministic)
     rngs = [np.random.default_rng(seed)]
@@ -427,8 +400,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _env_spec(args: argparse.Namespace, config: dict | None) -> EnvSpec:
     if args.task:
-        from sipp_pomdp.envs import TASKS
-
         if args.task not in TASKS:
             raise ValueError(f"unknown task {args.task!r}; tasks: {', '.join(TASKS)}")
         spec = EnvSpec("arena", args.task)

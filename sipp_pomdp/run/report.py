@@ -44,7 +44,6 @@ from __future__ import annotations
 import argparse
 import csv
 import math
-import os
 import sys
 import warnings
 from dataclasses import dataclass
@@ -52,13 +51,16 @@ from pathlib import Path
 
 import numpy as np
 
+from sipp_pomdp.atari import game_name
+from sipp_pomdp.files import atomic_path, atomic_write
+
 # Order of the paper's five tasks; other envs follow alphabetically.
 TASK_ORDER = ["goal", "goal_behind_wall", "goal_tunnel", "goal_occluded_tunnel", "goal_on_wall"]
 
 # Quoted from the paper (Chaudhary, Behera, Mondal, "Match or Replay", appendix:
 # RND vs RND+SIPP on hard-exploration Atari, about 2 billion frames per run).
 # Not measured here.
-PAPER_ATARI_SCORES = {
+PAPER_ATARI_SCORES = {  # keyed by the names of sipp_pomdp.atari.SIPP_GAMES
     "Gravitar": {"RND": 3906, "RND+SIPP": 4363},
     "Venture": {"RND": 1859, "RND+SIPP": 1813},
     "Solaris": {"RND": 3282, "RND+SIPP": 3589},
@@ -134,21 +136,10 @@ def find_run_dirs(paths: list[str | Path]) -> list[Path]:
 
 def _task_name(env_kind: str, name: str) -> str:
     if env_kind == "atari":
-        return atari_game_name(name)
+        return game_name(name)
     if name.endswith((".yaml", ".yml")):
         return Path(name).stem
     return name
-
-
-def atari_game_name(name: str) -> str:
-    """'ALE/Gravitar-v5', 'GravitarNoFrameskip-v4', 'gravitar' -> 'Gravitar'."""
-    base = name.split("/")[-1]
-    for suffix in ("-v5", "-v4", "-v0", "NoFrameskip", "Deterministic"):
-        base = base.replace(suffix, "")
-    for game in PAPER_ATARI_SCORES:
-        if base.lower() == game.lower():
-            return game
-    return base[:1].upper() + base[1:]
 
 
 def _number(text: str | None) -> float:
@@ -404,35 +395,9 @@ def summarize(task: str, agent: str, runs: list[Run], final_fraction: float) -> 
 # --------------------------------------------------------------------------- writing
 
 
-def _temp_beside(path: Path) -> str:
-    """A hidden temporary name in the same folder (so os.replace is atomic), same suffix."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    return str(path.with_name(f".{path.stem}.tmp{os.getpid()}{path.suffix}"))
-
-
-def _atomic_write_text(path: Path, text: str) -> None:
-    tmp = _temp_beside(path)
-    try:
-        with open(tmp, "w", newline="") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def _atomic_savefig(fig, path: Path) -> None:
-    tmp = _temp_beside(path)
-    try:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, format=path.suffix.lstrip("."), dpi=200, bbox_inches="tight")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _csv_text(header: list[str], rows: list[list]) -> str:
@@ -691,7 +656,7 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     if found:
         outputs.append(("improvement.csv", improvements_csv(found)))
     for name, text in outputs:
-        _atomic_write_text(out / name, text)
+        atomic_write(out / name, text)
         written.append(out / name)
     return written
 
@@ -766,7 +731,7 @@ def make_atari_report(run_dirs: list[str | Path], out: str | Path, smooth_window
         ("atari.csv", atari_table_csv(summaries, final_fraction)),
         ("runs.csv", runs_table_csv(groups, final_fraction)),
     ):
-        _atomic_write_text(out / name, text)
+        atomic_write(out / name, text)
         written.append(out / name)
     return written
 
