@@ -23,13 +23,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     for name, (module_name, help_text) in BENCHMARKS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         p.set_defaults(_bench_module=module_name)
-        try:
-            module = importlib.import_module(module_name)
-        except ModuleNotFoundError as exc:  # a benchmark not written yet
-            if exc.name != module_name:
-                raise
-            continue
-        module.add_arguments(p)
+        importlib.import_module(module_name).add_arguments(p)
 
 
 def run(args: argparse.Namespace) -> int:
