@@ -6,34 +6,13 @@ A task is named by its file stem in the packaged ``arenas/`` folder (``goal``,
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import gymnasium
 
-from sipp_pomdp.data import data_dir
+from sipp_pomdp.arena.files import packaged_arenas, resolve_arena  # noqa: F401 - part of this module's face
 from sipp_pomdp.registration import ARENA_ID, TASK_IDS
 
 TASKS = dict(TASK_IDS)
 FRAME_STACK = 4
-
-
-def packaged_arenas() -> dict[str, Path]:
-    """Arena files shipped with the package, by stem."""
-    return {p.stem: p for p in sorted(data_dir("arenas").glob("*.y*ml"))}
-
-
-def resolve_arena(name_or_path) -> Path:
-    """A path to an arena file from a task name or a path; a clear error otherwise."""
-    path = Path(name_or_path)
-    if path.is_file():
-        return path
-    shipped = packaged_arenas()
-    if str(name_or_path) in shipped:
-        return shipped[str(name_or_path)]
-    raise FileNotFoundError(
-        f"no arena file or task named {str(name_or_path)!r}; tasks: {', '.join(sorted(shipped))}; "
-        "or give the path of an Animal-AI arena file"
-    )
 
 
 def make_task_env(task: str, **kwargs):
@@ -59,13 +38,13 @@ def _stacked_env_fn(name_or_path, frame_stack: int, kwargs: dict):
     return make
 
 
-def make_vector_env(name_or_path, num_envs: int, seed: int | None = None, frame_stack: int = FRAME_STACK,
+def make_vector_env(name_or_path, num_envs: int, frame_stack: int = FRAME_STACK,
                     vectorization: str = "async", **kwargs) -> gymnasium.vector.VectorEnv:
     """N copies, each stacking its last ``frame_stack`` frames: obs (N, 4, 84, 84, 3) uint8.
 
     ``async`` runs each copy in its own process (started by forkserver, so no GL
-    state is inherited); ``sync`` steps them in this process. Copy i is seeded
-    ``seed + i`` at the first reset when ``seed`` is given.
+    state is inherited); ``sync`` steps them in this process. Seed them at the
+    first reset: Gymnasium's ``venv.reset(seed=s)`` seeds copy i with ``s + i``.
     """
     if num_envs < 1:
         raise ValueError("num_envs must be >= 1")
@@ -77,6 +56,4 @@ def make_vector_env(name_or_path, num_envs: int, seed: int | None = None, frame_
         venv = gymnasium.vector.AsyncVectorEnv(fns, context="forkserver")
     else:
         raise ValueError(f"vectorization must be 'sync' or 'async', got {vectorization!r}")
-    if seed is not None:
-        venv._sipp_seed = seed  # noqa: SLF001 - read by callers that want the first reset seeded
     return venv

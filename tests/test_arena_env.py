@@ -153,7 +153,7 @@ def test_light_box_is_pushed_faster_than_heavy_box():
 
 
 def test_vector_env_stacks_four_frames():
-    venv = make_vector_env("goal", num_envs=2, seed=0, vectorization="sync")
+    venv = make_vector_env("goal", num_envs=2, vectorization="sync")
     obs, info = venv.reset(seed=0)
     assert obs.shape == (2, 4, 84, 84, 3) and obs.dtype == np.uint8
     np.testing.assert_array_equal(obs[:, 0], obs[:, 3])  # padded with the reset frame

@@ -6,7 +6,8 @@ import argparse
 import sys
 import time
 import warnings
-from pathlib import Path
+
+from sipp_pomdp.arena.files import arena_files, resolve_arena  # noqa: F401 - arena_files is also evaluate.py's
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -29,25 +30,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     run.add_argument("--steps", type=int, default=50, help="random-action steps per arena (default 50)")
     run.add_argument("--seed", type=int, default=0)
     run.add_argument("--lenient", action="store_true")
-
-
-
-
-def arena_files(paths) -> list[Path]:
-    """Files named, task names (as `arena show` takes them), and the .yaml/.yml files
-    inside folders named, in order."""
-    from sipp_pomdp.envs import packaged_arenas
-
-    shipped = packaged_arenas()
-    out = []
-    for p in map(Path, paths):
-        if p.is_dir():
-            out.extend(sorted(q for q in p.rglob("*") if q.suffix in (".yaml", ".yml")))
-        elif not p.exists() and str(p) in shipped:
-            out.append(shipped[str(p)])
-        else:
-            out.append(p)
-    return out
 
 
 def _check(args) -> int:
@@ -93,7 +75,6 @@ def _show(args) -> int:
     from sipp_pomdp.arena.env import ArenaEnv
     from sipp_pomdp.cli import UsageError, check_output_path
     from sipp_pomdp.arena.world import MAX_RENDER_SIZE
-    from sipp_pomdp.envs import resolve_arena
 
     if not 8 <= args.size <= MAX_RENDER_SIZE:
         raise UsageError(f"--size {args.size}: expected 8 to {MAX_RENDER_SIZE} pixels")

@@ -33,6 +33,7 @@ import numpy as np
 from gymnasium import spaces
 
 from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
+from sipp_pomdp.arena.files import resolve_arena
 from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
 from sipp_pomdp.arena.world import AGENT_RADIUS, MAX_RENDER_SIZE, World, build_world, initial_yaw
 
@@ -45,12 +46,6 @@ REWARD_MODES = ("binary", "animalai")
 QUALITIES = ("fast", "high")
 EAT_MARGIN = 0.05
 OVERHEAD_EXTENT = ARENA_SIZE + 1.0
-
-
-def action_meaning(action: int) -> str:
-    move = ("", "forward", "backward")[action // 3]
-    turn = ("", "right", "left")[action % 3]
-    return "+".join(p for p in (move, turn) if p) or "noop"
 
 
 def is_dark(frame: int, blackouts: tuple[int, ...], decision_period: int = DECISION_PERIOD) -> bool:
@@ -101,8 +96,6 @@ class ArenaEnv(gymnasium.Env):
         if isinstance(arena, ArenaConfig):
             self.config = arena
         else:
-            from sipp_pomdp.envs import resolve_arena
-
             self.config = load_arena_config(resolve_arena(arena), lenient=lenient)
         if arena_index is not None and not 0 <= arena_index < len(self.config.arenas):
             raise ValueError(f"arena_index {arena_index} out of range: the file has {len(self.config.arenas)} arenas")
@@ -180,6 +173,11 @@ class ArenaEnv(gymnasium.Env):
                                            fast_textures=self.quality == "fast")
             self._renderer.set_model(model)
 
+    @property
+    def renderer(self):
+        """The env's ``ArenaRenderer`` (its GL and MjrContext), made at the first reset; None before."""
+        return self._renderer
+
     def __getstate__(self):
         state = dict(self.__dict__)
         state["_renderer"] = None  # GL lives in one process and thread; it is made again on first use
@@ -219,11 +217,9 @@ class ArenaEnv(gymnasium.Env):
             self.data.qvel[adr:adr + 3] = velocity
         mujoco.mj_forward(model, self.data)
         if self._renderer is None:
-            from sipp_pomdp.arena.renderer import ArenaRenderer
-
-            self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight,
-                                           fast_textures=self.quality == "fast")
-        self._renderer.set_model(model)
+            self._ensure_renderer()  # made, and pointed at this model
+        else:
+            self._renderer.set_model(model)
 
         self._arena = arena
         self._time_limit = self.max_steps if self.max_steps is not None else arena.time_limit

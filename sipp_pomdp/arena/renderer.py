@@ -18,7 +18,6 @@ from sipp_pomdp.arena import gl
 from sipp_pomdp.arena.world import AGENT_GEOM_GROUP, HIDDEN_GEOM_GROUP
 
 
-
 def _render_assets_key(model: mujoco.MjModel) -> str:
     h = hashlib.blake2b(digest_size=16)
     for arr in (model.mesh_vert, model.mesh_face, model.mesh_vertadr, model.tex_data, model.tex_width):
@@ -92,6 +91,12 @@ class ArenaRenderer:
         and raise nothing. The call costs about 1% of a frame.
         """
         self.gl_context.make_current()
+
+    def render_parts(self, eye: bool = False) -> tuple[mujoco.MjvScene, mujoco.MjrContext, mujoco.MjvOption]:
+        """The scene, GPU context and view options ``render`` uses, with this context made current:
+        for a loop that draws exactly what ``render`` draws without its Python (``bench env``'s raw limit)."""
+        self._make_current()
+        return self._scene, self._mjr, self._option_eye if eye else self._option
 
     def render(self, data: mujoco.MjData, camera_id: int, width: int, height: int,
                eye: bool = False) -> np.ndarray:

@@ -2,7 +2,10 @@
 
 Used by the tests to show each task is solvable, and useful to make
 demonstrations. Positions are arena coordinates (x, z); actions are the env's
-Discrete(9): 3 forward, 3+1 forward-right, 3+2 forward-left, 1 right, 2 left, 0 none.
+Discrete(9), action = 3 x move + turn over ``arena.env``'s MOVES (none, forward,
+backward) and TURNS (none, right, left): 0 none, 1 right, 2 left, 3 forward,
+4 forward-right, 5 forward-left, 6 backward, 7 backward-right, 8 backward-left;
+this controller uses 0 to 5.
 The agent keeps its momentum as Animal-AI's does (top speed ~49 u/s, ~7 units
 of coasting), so the controller brakes (the no-move action) before each
 waypoint but the last, and turns in place only once nearly stopped.
@@ -12,7 +15,7 @@ from __future__ import annotations
 
 import math
 
-FORWARD, RIGHT, LEFT = 3, 1, 2  # Discrete(9) = move * 3 + turn; these are move=1 / turn=1,2
+FORWARD, RIGHT, LEFT = 3, 1, 2  # move index 1 (x 3), turn indices 1 and 2: add a turn to FORWARD to drive and turn
 NOOP = 0
 STEP_SECONDS = 0.12  # one agent step at the default decision_period 3 x frame_skip 2
 STOP_PER_SPEED = 0.02 * 0.8784 / (1 - 0.8784)  # coasting distance per u/s on no-move (x0.9 and drag a frame)

@@ -29,7 +29,7 @@ import time
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: the five)")
+    parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: every task)")
     parser.add_argument("--steps", type=int, default=1000, help="agent steps per measurement round")
     parser.add_argument("--rounds", type=int, default=3, help="alternating env/raw rounds (best is kept)")
     parser.add_argument("--processes", type=int, nargs="*", default=[2],
@@ -41,7 +41,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--csv", default=None, help="write the results here as CSV")
 
 
-def _env_rate(env, actions) -> float:
+def env_rate(env, actions) -> float:
     """Agent steps/s of the env playing ``actions`` from its current state."""
     start = time.perf_counter()
     for a in actions:
@@ -51,7 +51,7 @@ def _env_rate(env, actions) -> float:
     return len(actions) / (time.perf_counter() - start)
 
 
-def _raw_rate(env, actions, start_state) -> float:
+def raw_rate(env, actions, start_state) -> float:
     """The raw MuJoCo limit: the same model, start state and actions, nothing but what a step must do.
 
     Per agent step: ``frames_per_step`` physics frames of the env's own per-frame
@@ -69,10 +69,8 @@ def _raw_rate(env, actions, start_state) -> float:
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:] = start_state
     mujoco.mj_forward(model, data)
-    r = env._renderer  # noqa: SLF001 - the same GL and MjrContext the env uses
-    r._make_current()  # noqa: SLF001
-    scene, ctx = r._scene, r._mjr  # noqa: SLF001
-    option, perturb = r._option_eye, mujoco.MjvPerturb()  # noqa: SLF001 - the env's eye settings
+    scene, ctx, option = env.renderer.render_parts(eye=True)  # the env's own GL, MjrContext and eye settings
+    perturb = mujoco.MjvPerturb()
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
     cam.fixedcamid = env.world.eye_camera
@@ -95,7 +93,7 @@ def _vector_rate(task: str, n: int, steps: int) -> float:
 
     from sipp_pomdp.envs import make_vector_env
 
-    venv = make_vector_env(task, num_envs=n, seed=0, vectorization="async")
+    venv = make_vector_env(task, num_envs=n, vectorization="async")
     venv.reset(seed=0)
     rng = np.random.default_rng(0)
     for _ in range(20):  # warm up the workers
@@ -117,12 +115,12 @@ def _process_worker(task: str, seed: int, seconds: float, barrier, results) -> N
     env = make_env(task)
     env.reset(seed=seed)
     rng = np.random.default_rng(seed)
-    _env_rate(env, rng.integers(0, 9, size=50))
+    env_rate(env, rng.integers(0, 9, size=50))
     barrier.wait()
     steps, start = 0, time.perf_counter()
-    while time.perf_counter() - start < seconds:  # _env_rate's loop, in chunks until the window closes
+    while time.perf_counter() - start < seconds:  # env_rate's loop, in chunks until the window closes
         chunk = rng.integers(0, 9, size=50)
-        _env_rate(env, chunk)
+        env_rate(env, chunk)
         steps += len(chunk)
     results.put(steps / (time.perf_counter() - start))
     env.close()
@@ -198,7 +196,7 @@ def run(args) -> int:
         env = ArenaEnv(resolve_arena(task))
         rng = np.random.default_rng(0)
         env.reset(seed=0)
-        _env_rate(env, rng.integers(0, 9, size=100))  # warm up
+        env_rate(env, rng.integers(0, 9, size=100))  # warm up
         env_best, raw_best = 0.0, 0.0
         for k in range(args.rounds):
             # Both loops play the same actions from the same start; the episode is long
@@ -206,8 +204,8 @@ def run(args) -> int:
             actions = rng.integers(0, 9, size=args.steps)
             env.reset(seed=k)
             start_state = (env.data.qpos.copy(), env.data.qvel.copy())
-            env_best = max(env_best, _env_rate(env, actions))
-            raw_best = max(raw_best, _raw_rate(env, actions, start_state))
+            env_best = max(env_best, env_rate(env, actions))
+            raw_best = max(raw_best, raw_rate(env, actions, start_state))
         renderer = renderer_in_use()  # with the env's context current
         ratio = env_best / raw_best
         rows.append({"measure": "single", "task": task, "envs": 1, "steps_per_s": round(env_best, 1),
@@ -248,7 +246,7 @@ def run(args) -> int:
         samples = []
         chunk = max(args.memory_steps // 10, 1)
         for i in range(10):
-            _env_rate(env, rng.integers(0, 9, size=chunk))
+            env_rate(env, rng.integers(0, 9, size=chunk))
             samples.append(_rss_mb())
         print(f"\nresident memory over {args.memory_steps} steps (MB, every {chunk}): "
               + " ".join(f"{s:.0f}" for s in samples))

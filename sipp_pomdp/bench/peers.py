@@ -188,7 +188,7 @@ def make_system_vector_env(system: str, size: int, num_envs: int, frame_stack: i
     if system in OURS:
         from sipp_pomdp.envs import make_vector_env
 
-        return make_vector_env(system, num_envs, seed=0, frame_stack=frame_stack, vectorization="async", size=size)
+        return make_vector_env(system, num_envs, frame_stack=frame_stack, vectorization="async", size=size)
     fns = [partial(_stacked_system_env, system, size, frame_stack) for _ in range(num_envs)]
     return gymnasium.vector.AsyncVectorEnv(fns, context="forkserver")
 
@@ -223,14 +223,14 @@ def measure(system: str, size: int, envs: int, steps: int, frame_stack: int = 1)
         env.reset(seed=0)
         _single_rate(env, min(50, steps), rng)  # warm up: first frames, JIT'd shaders, caches
         if system in OURS:
-            from sipp_pomdp.bench.env import _env_rate, _raw_rate
+            from sipp_pomdp.bench.env import env_rate, raw_rate
 
             # ours: the env and the raw MuJoCo loop play the same actions from the same start
             actions = rng.integers(0, 9, size=steps)
             env.reset(seed=1)
             start_state = (env.unwrapped.data.qpos.copy(), env.unwrapped.data.qvel.copy())
-            result = {"rate": _env_rate(env, actions),
-                      "raw": _raw_rate(env.unwrapped, actions, start_state)}
+            result = {"rate": env_rate(env, actions),
+                      "raw": raw_rate(env.unwrapped, actions, start_state)}
         else:
             result = {"rate": _single_rate(env, steps, rng)}
         env.close()
