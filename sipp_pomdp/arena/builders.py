@@ -1,8 +1,10 @@
 """One small builder per object type: a placed object to MuJoCo bodies and geoms.
 
-Each builder receives the world body of an ``mujoco.MjSpec`` and one
-``Placed`` object (Animal-AI coordinates) and adds that object, in the style
-of dm_control's composer entities: the object owns its geoms, no global state.
+Each builder receives the world body of an ``mujoco.MjSpec``, one ``Placed``
+object (Animal-AI coordinates) and its type's catalogue row (colour, mass,
+whether it bounces), and adds that object, in the style of dm_control's
+composer entities: the object owns its geoms, no global state. The catalogue
+names each type's builder; nothing here reads an object's name.
 Animal-AI is y-up and left-handed; MuJoCo is z-up: (x, y, z) -> (x, z, y), and a
 rotation of r degrees clockwise seen from above is a yaw of -r. In a body's
 local frame x is the object's width, y its depth (Animal-AI z) and z its height.
@@ -14,28 +16,25 @@ made of several convex geoms.
 from __future__ import annotations
 
 import math
-from typing import Callable
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
-from sipp_pomdp.arena.layout import Placed, goal_diameter
-from sipp_pomdp.arena.look import BLOCK_RGBA, GOAL_RGBA, UNLIT_MATERIAL, ZONE_RGBA
+from sipp_pomdp.arena.look import UNLIT_MATERIAL
+
+if TYPE_CHECKING:  # layout and the catalogue import this module
+    from sipp_pomdp.arena.catalogue import ObjectType
+    from sipp_pomdp.arena.layout import Placed
 
 BOX = mujoco.mjtGeom.mjGEOM_BOX
 SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
 MESH = mujoco.mjtGeom.mjGEOM_MESH
 
-TRANSPARENT_ALPHA = 0.3
 TUNNEL_SEGMENTS = 20
 TUNNEL_THICKNESS = 0.2
 TUNNEL_OPEN_FLOOR_DEG = 30.0  # segments within this angle of the bottom are left out: the floor is the arena's
 
-# Movable blocks weigh what their Animal-AI prefab's Rigidbody says, whatever their size
-# (Kinds-of-Intelligence-CFI/animal-ai-unity, Assets/Prefabs/Moveable/<type>.prefab, m_Mass;
-# LightBlock.prefab: m_Mass 220, m_Drag 0). The mass is spread over a body's boxes by volume.
-MASS = {"LightBlock": 220.0, "HeavyBlock": 420.0, "UBlock": 180.0, "LBlock": 180.0, "JBlock": 180.0,
-        "HollowBox": 500.0}
 BLOCK_FRICTION = [0.4, 0.005, 0.0001]
 
 BOUNCE_SPEED = 4.0  # units per second, along the goal's facing direction
@@ -51,8 +50,14 @@ def yaw_quat(rotation_deg: float) -> list[float]:
     return [math.cos(half), 0.0, 0.0, math.sin(half)]
 
 
-def _rgba(obj: Placed, alpha: float = 1.0) -> list[float]:
-    return [*obj.color, alpha]
+def goal_diameter(obj: Placed) -> float:
+    """Goals are spheres whose diameter is the size's x (Animal-AI scales them uniformly)."""
+    return obj.size[0]
+
+
+def _rgba(obj: Placed, row: ObjectType) -> list[float]:
+    """The row's fixed colour, else the item's own with the row's alpha."""
+    return list(row.rgba) if row.rgba is not None else [*obj.color, row.alpha]
 
 
 def _body(world, obj: Placed, name: str, lift: float = 0.0):
@@ -66,15 +71,14 @@ def _box(body, half, pos=(0, 0, 0), rgba=(1, 1, 1, 1), **kw):
 # --------------------------------------------------------------------------- static
 
 
-def build_wall(world, spec, obj: Placed, name: str):
+def build_wall(world, spec, obj: Placed, row: ObjectType, name: str):
     w, h, d = obj.size
     body = _body(world, obj, name)
-    alpha = TRANSPARENT_ALPHA if obj.type == "WallTransparent" else 1.0
-    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), _rgba(obj, alpha))
+    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), _rgba(obj, row))
     return body
 
 
-def build_ramp(world, spec, obj: Placed, name: str):
+def build_ramp(world, spec, obj: Placed, row: ObjectType, name: str):
     """A wedge rising along its depth: low at the front (+z at rotation 0), high at the back."""
     w, h, d = obj.size
     verts = [
@@ -84,7 +88,7 @@ def build_ramp(world, spec, obj: Placed, name: str):
     mesh_name = f"{name}_mesh"
     spec.add_mesh(name=mesh_name, uservert=verts)
     body = _body(world, obj, name)
-    body.add_geom(type=MESH, meshname=mesh_name, rgba=_rgba(obj))
+    body.add_geom(type=MESH, meshname=mesh_name, rgba=_rgba(obj, row))
     return body
 
 
@@ -112,22 +116,21 @@ def _tunnel_segments(w: float, h: float):
     return segs
 
 
-def build_tunnel(world, spec, obj: Placed, name: str):
+def build_tunnel(world, spec, obj: Placed, row: ObjectType, name: str):
     """A hollow tube lying along its depth, open at both ends, walls solid."""
     w, h, d = obj.size
     body = _body(world, obj, name)
-    alpha = TRANSPARENT_ALPHA if obj.type == "CylinderTunnelTransparent" else 1.0
     for cx, cz, length, tilt in _tunnel_segments(w, h):
         quat = [math.cos(tilt / 2), 0.0, math.sin(tilt / 2), 0.0]
-        _box(body, (length / 2, d / 2, TUNNEL_THICKNESS / 2), (cx, 0, cz), _rgba(obj, alpha), quat=quat)
+        _box(body, (length / 2, d / 2, TUNNEL_THICKNESS / 2), (cx, 0, cz), _rgba(obj, row), quat=quat)
     return body
 
 
-def build_zone(world, spec, obj: Placed, name: str):
+def build_zone(world, spec, obj: Placed, row: ObjectType, name: str):
     """A flat floor marking; it never collides, the env tests the agent's footprint."""
     w, _, d = obj.size
     body = _body(world, obj, name)
-    _box(body, (w / 2, d / 2, 0.005), (0, 0, 0.005), ZONE_RGBA[obj.type], contype=0, conaffinity=0,
+    _box(body, (w / 2, d / 2, 0.005), (0, 0, 0.005), _rgba(obj, row), contype=0, conaffinity=0,
          castshadow=False)
     return body
 
@@ -141,54 +144,54 @@ def _movable_body(world, obj: Placed, name: str):
     return body
 
 
-def build_block(world, spec, obj: Placed, name: str):
+def build_block(world, spec, obj: Placed, row: ObjectType, name: str):
     w, h, d = obj.size
     body = _movable_body(world, obj, name)
-    rgba = BLOCK_RGBA.get(obj.type, _rgba(obj))
-    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), rgba, density=MASS[obj.type] / (w * h * d),
+    _box(body, (w / 2, d / 2, h / 2), (0, 0, h / 2), _rgba(obj, row), density=row.mass / (w * h * d),
          friction=BLOCK_FRICTION)
     return body
 
 
-def _boxes_body(world, obj: Placed, name: str, parts):
-    """A movable body made of boxes given as (centre, half extents) in its local frame."""
+def _boxes_body(world, obj: Placed, row: ObjectType, name: str, parts):
+    """A movable body made of boxes given as (centre, half extents) in its local frame; the row's
+    mass is spread over them by volume."""
     body = _movable_body(world, obj, name)
     volume = sum(8 * hx * hy * hz for _, (hx, hy, hz) in parts)
     for centre, half in parts:
-        _box(body, half, centre, _rgba(obj), density=MASS[obj.type] / volume, friction=BLOCK_FRICTION)
+        _box(body, half, centre, _rgba(obj, row), density=row.mass / volume, friction=BLOCK_FRICTION)
     return body
 
 
-def build_u_block(world, spec, obj: Placed, name: str):
+def build_u_block(world, spec, obj: Placed, row: ObjectType, name: str):
     """A U seen from above: two arms along the depth joined by a bar at the back."""
     w, h, d = obj.size
     t = w / 4
-    return _boxes_body(world, obj, name, [
+    return _boxes_body(world, obj, row, name, [
         ((-w / 2 + t / 2, 0, h / 2), (t / 2, d / 2, h / 2)),
         ((w / 2 - t / 2, 0, h / 2), (t / 2, d / 2, h / 2)),
         ((0, -d / 2 + t / 2, h / 2), (w / 2 - t, t / 2, h / 2)),
     ])
 
 
-def build_l_block(world, spec, obj: Placed, name: str, mirror: float = 1.0):
+def build_l_block(world, spec, obj: Placed, row: ObjectType, name: str, mirror: float = 1.0):
     """An L seen from above: a long arm along the depth and a foot at the back."""
     w, h, d = obj.size
     t = w / 3
-    return _boxes_body(world, obj, name, [
+    return _boxes_body(world, obj, row, name, [
         ((mirror * (-w / 2 + t / 2), 0, h / 2), (t / 2, d / 2, h / 2)),
         ((mirror * t / 2, -d / 2 + t / 2, h / 2), (w / 2 - t / 2, t / 2, h / 2)),
     ])
 
 
-def build_j_block(world, spec, obj: Placed, name: str):
-    return build_l_block(world, spec, obj, name, mirror=-1.0)
+def build_j_block(world, spec, obj: Placed, row: ObjectType, name: str):
+    return build_l_block(world, spec, obj, row, name, mirror=-1.0)
 
 
-def build_hollow_box(world, spec, obj: Placed, name: str):
+def build_hollow_box(world, spec, obj: Placed, row: ObjectType, name: str):
     """Four walls with no top or bottom."""
     w, h, d = obj.size
     t = 0.1 * min(w, d)
-    return _boxes_body(world, obj, name, [
+    return _boxes_body(world, obj, row, name, [
         ((-w / 2 + t / 2, 0, h / 2), (t / 2, d / 2, h / 2)),
         ((w / 2 - t / 2, 0, h / 2), (t / 2, d / 2, h / 2)),
         ((0, -d / 2 + t / 2, h / 2), (w / 2 - t, t / 2, h / 2)),
@@ -199,16 +202,15 @@ def build_hollow_box(world, spec, obj: Placed, name: str):
 # --------------------------------------------------------------------------- goals
 
 
-def build_goal(world, spec, obj: Placed, name: str):
-    """A sphere resting on its base; Bounce goals are free, frictionless and elastic."""
+def build_goal(world, spec, obj: Placed, row: ObjectType, name: str):
+    """A sphere resting on its base; bouncing goals are free, frictionless and elastic."""
     r = goal_diameter(obj) / 2
-    bounce = obj.type.endswith("Bounce")
     body = _body(world, obj, name, lift=r)
-    if bounce:
+    if row.bounces:
         body.add_freejoint(name=f"{name}_free")
     body.add_geom(
-        type=SPHERE, size=[r, 0, 0], rgba=list(GOAL_RGBA[obj.type]), material=UNLIT_MATERIAL, castshadow=False,
-        **({"condim": 1, "priority": 2, "solref": [-20000.0, -0.0], "density": 0.5} if bounce else {}),
+        type=SPHERE, size=[r, 0, 0], rgba=_rgba(obj, row), material=UNLIT_MATERIAL, castshadow=False,
+        **({"condim": 1, "priority": 2, "solref": [-20000.0, -0.0], "density": row.density} if row.bounces else {}),
     )
     return body
 
@@ -217,28 +219,3 @@ def bounce_velocity(obj: Placed) -> np.ndarray:
     """World-frame initial velocity of a bouncing goal: along its facing direction."""
     r = math.radians(obj.rotation)
     return np.array([math.sin(r), math.cos(r), 0.0]) * BOUNCE_SPEED
-
-
-Builder = Callable[..., object]
-
-BUILDERS: dict[str, Builder] = {
-    "Wall": build_wall,
-    "WallTransparent": build_wall,
-    "Ramp": build_ramp,
-    "CylinderTunnel": build_tunnel,
-    "CylinderTunnelTransparent": build_tunnel,
-    "LightBlock": build_block,
-    "HeavyBlock": build_block,
-    "UBlock": build_u_block,
-    "LBlock": build_l_block,
-    "JBlock": build_j_block,
-    "HollowBox": build_hollow_box,
-    "GoodGoal": build_goal,
-    "GoodGoalBounce": build_goal,
-    "GoodGoalMulti": build_goal,
-    "GoodGoalMultiBounce": build_goal,
-    "BadGoal": build_goal,
-    "BadGoalBounce": build_goal,
-    "DeathZone": build_zone,
-    "HotZone": build_zone,
-}

@@ -1,13 +1,26 @@
-"""The Animal-AI object catalogue: canonical names, old aliases, size ranges.
+"""The Animal-AI object catalogue: one row per object type, and the old aliases.
 
-One row per object type. The builder for each type lives in ``builders.py``
-and is looked up by the canonical name; adding a type means adding a row here
-and a builder there.
+A row owns what its type means, in the manner of dm_control composer's
+entities: its size range, its builder (in ``builders.py``), its kind (what
+touching it does: ``env.py`` applies the rules by kind), its mass or density,
+and its colour. Adding a type is one row here and one builder there; nothing
+else reads an object's name to learn what it is.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
+
+from sipp_pomdp.arena import builders
+from sipp_pomdp.arena.look import GOAL_SCREEN_RGB, TRANSPARENT_ALPHA, unlit_rgba
+
+# What touching an object does (env.py): "good" ends the episode a success, "multi" is a
+# success once all are eaten, "bad" ends it, "death_zone" ends it, "hot_zone" costs a little
+# each frame; "solid" and "agent" do nothing.
+KINDS = ("solid", "agent", "good", "multi", "bad", "death_zone", "hot_zone")
+GOAL_KINDS = ("good", "multi", "bad")
+ZONE_KINDS = ("death_zone", "hot_zone")
 
 
 @dataclass(frozen=True)
@@ -15,9 +28,32 @@ class ObjectType:
     name: str
     size_min: tuple[float, float, float]  # Animal-AI (x, y, z): width, height, depth
     size_max: tuple[float, float, float]
-    movable: bool = False
-    kind: str = "solid"  # solid | goal | zone | agent
+    builder: Callable[..., object] | None  # builders.build_*(world, spec, obj, row, name); None: the agent (world.py)
+    kind: str = "solid"  # one of KINDS
+    bounces: bool = False  # a free, elastic goal launched along its facing direction
+    rgba: tuple[float, float, float, float] | None = None  # None: the item's own colour, with `alpha`
+    alpha: float = 1.0
+    mass: float | None = None  # a movable block's mass, whatever its size, spread over its boxes by volume
+    density: float | None = None  # a bouncing goal's density
+    geoms: int = 1  # MuJoCo geoms the builder makes (layout.py budgets them; a test pins it)
     fixed_size: tuple[float, float, float] | None = None  # ignores `sizes`
+
+    def __post_init__(self):
+        assert self.kind in KINDS, self.kind
+
+    @property
+    def is_goal(self) -> bool:
+        """A sphere the agent eats by touching it."""
+        return self.kind in GOAL_KINDS
+
+    @property
+    def is_zone(self) -> bool:
+        """A floor marking that never collides."""
+        return self.kind in ZONE_KINDS
+
+    def build(self, world, spec, obj, name: str):
+        """Add one placed object of this type to the spec's world body."""
+        return self.builder(world, spec, obj, self, name)
 
     def clamp_size(self, size: tuple[float, float, float]) -> tuple[float, float, float]:
         """Animal-AI clamps sizes to the type's range instead of rejecting them."""
@@ -32,30 +68,40 @@ _BLOCK = ((0.5, 0.5, 0.5), (10.0, 10.0, 10.0))
 _SHAPED = ((1.0, 0.3, 3.0), (5.0, 2.0, 20.0))
 _GOAL = ((0.5, 0.5, 0.5), (5.0, 5.0, 5.0))
 _ZONE = ((1.0, 0.0, 1.0), (40.0, 0.0, 40.0))
+_GOOD, _MULTI, _BAD = (unlit_rgba(GOAL_SCREEN_RGB[n]) for n in ("GoodGoal", "GoodGoalMulti", "BadGoal"))
+_BOUNCE_DENSITY = 0.5
+# Colours: goals unlit at Animal-AI's on-screen colours (look.py), zones and the two crates fixed
+# and lit, every other type the item's own colour.
 
+# Movable blocks weigh what their Animal-AI prefab's Rigidbody says, whatever their size
+# (Kinds-of-Intelligence-CFI/animal-ai-unity, Assets/Prefabs/Moveable/<type>.prefab, m_Mass;
+# LightBlock.prefab: m_Mass 220, m_Drag 0).
 CATALOGUE: dict[str, ObjectType] = {
     t.name: t
     for t in [
-        ObjectType("Agent", (1, 1, 1), (1, 1, 1), movable=True, kind="agent", fixed_size=(1.0, 1.0, 1.0)),
-        ObjectType("Wall", *_WALL),
-        ObjectType("WallTransparent", *_WALL),
-        ObjectType("Ramp", (0.5, 0.1, 0.5), (40.0, 10.0, 40.0)),
-        ObjectType("CylinderTunnel", *_TUNNEL),
-        ObjectType("CylinderTunnelTransparent", *_TUNNEL),
-        ObjectType("LightBlock", *_BLOCK, movable=True),
-        ObjectType("HeavyBlock", *_BLOCK, movable=True),
-        ObjectType("UBlock", *_SHAPED, movable=True),
-        ObjectType("LBlock", *_SHAPED, movable=True),
-        ObjectType("JBlock", *_SHAPED, movable=True),
-        ObjectType("HollowBox", (0.5, 0.5, 0.5), (5.0, 5.0, 5.0), movable=True),
-        ObjectType("GoodGoal", *_GOAL, kind="goal"),
-        ObjectType("GoodGoalBounce", *_GOAL, movable=True, kind="goal"),
-        ObjectType("GoodGoalMulti", *_GOAL, kind="goal"),
-        ObjectType("GoodGoalMultiBounce", *_GOAL, movable=True, kind="goal"),
-        ObjectType("BadGoal", *_GOAL, kind="goal"),
-        ObjectType("BadGoalBounce", *_GOAL, movable=True, kind="goal"),
-        ObjectType("DeathZone", *_ZONE, kind="zone"),
-        ObjectType("HotZone", *_ZONE, kind="zone"),
+        ObjectType("Agent", (1, 1, 1), (1, 1, 1), None, kind="agent", fixed_size=(1.0, 1.0, 1.0)),
+        ObjectType("Wall", *_WALL, builders.build_wall),
+        ObjectType("WallTransparent", *_WALL, builders.build_wall, alpha=TRANSPARENT_ALPHA),
+        ObjectType("Ramp", (0.5, 0.1, 0.5), (40.0, 10.0, 40.0), builders.build_ramp),
+        ObjectType("CylinderTunnel", *_TUNNEL, builders.build_tunnel, geoms=16),
+        ObjectType("CylinderTunnelTransparent", *_TUNNEL, builders.build_tunnel, alpha=TRANSPARENT_ALPHA, geoms=16),
+        ObjectType("LightBlock", *_BLOCK, builders.build_block, rgba=(0.72, 0.55, 0.35, 1.0), mass=220.0),
+        ObjectType("HeavyBlock", *_BLOCK, builders.build_block, rgba=(0.45, 0.33, 0.2, 1.0), mass=420.0),
+        ObjectType("UBlock", *_SHAPED, builders.build_u_block, mass=180.0, geoms=3),
+        ObjectType("LBlock", *_SHAPED, builders.build_l_block, mass=180.0, geoms=2),
+        ObjectType("JBlock", *_SHAPED, builders.build_j_block, mass=180.0, geoms=2),
+        ObjectType("HollowBox", (0.5, 0.5, 0.5), (5.0, 5.0, 5.0), builders.build_hollow_box, mass=500.0, geoms=4),
+        ObjectType("GoodGoal", *_GOAL, builders.build_goal, kind="good", rgba=_GOOD),
+        ObjectType("GoodGoalBounce", *_GOAL, builders.build_goal, kind="good", bounces=True, rgba=_GOOD,
+                   density=_BOUNCE_DENSITY),
+        ObjectType("GoodGoalMulti", *_GOAL, builders.build_goal, kind="multi", rgba=_MULTI),
+        ObjectType("GoodGoalMultiBounce", *_GOAL, builders.build_goal, kind="multi", bounces=True, rgba=_MULTI,
+                   density=_BOUNCE_DENSITY),
+        ObjectType("BadGoal", *_GOAL, builders.build_goal, kind="bad", rgba=_BAD),
+        ObjectType("BadGoalBounce", *_GOAL, builders.build_goal, kind="bad", bounces=True, rgba=_BAD,
+                   density=_BOUNCE_DENSITY),
+        ObjectType("DeathZone", *_ZONE, builders.build_zone, kind="death_zone", rgba=(0.85, 0.05, 0.05, 1.0)),
+        ObjectType("HotZone", *_ZONE, builders.build_zone, kind="hot_zone", rgba=(1.0, 0.55, 0.1, 1.0)),
     ]
 }
 

@@ -287,10 +287,10 @@ class ArenaEnv(gymnasium.Env):
             c, s = math.cos(zone.yaw), math.sin(zone.yaw)
             lx, ly = c * dx + s * dy, -s * dx + c * dy
             if abs(lx) <= zone.half[0] and abs(ly) <= zone.half[1]:
-                if zone.type == "DeathZone":
+                if zone.kind == "death_zone":
                     self._score -= 1.0
                     return True
-                # HotZone: a small cost for each frame inside it
+                # a hot zone: a small cost for each frame inside it
                 self._score -= (10.0 / self._time_limit if self._time_limit else 0.01) / self.frames_per_step
         return False
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sipp_pomdp.arena.builders import goal_diameter  # noqa: F401 - world.py and tests take it from here
 from sipp_pomdp.arena.catalogue import CATALOGUE
 from sipp_pomdp.arena.config import RANDOM, Arena, ArenaConfig, ArenaFileError, Item
 
@@ -23,9 +24,8 @@ PLACEMENT_TRIES = 20
 # MuJoCo's default arena memory holds ~1,750 geoms here (2,000 fixed walls die in
 # mj_broadphase with "mj_stackAlloc: out of memory"), so an arena may ask for this many
 MAX_GEOMS = 1500
-# geoms each object type builds (builders.py; pinned by a test), 1 for types not listed
-GEOMS_PER_OBJECT = {"CylinderTunnel": 16, "CylinderTunnelTransparent": 16, "UBlock": 3, "LBlock": 2,
-                    "JBlock": 2, "HollowBox": 4}
+# geoms each object type builds (its catalogue row's; pinned by a test)
+GEOMS_PER_OBJECT = {name: row.geoms for name, row in CATALOGUE.items()}
 
 
 def check_buildable(config: ArenaConfig) -> None:
@@ -66,17 +66,12 @@ class Placed:
 
     @property
     def height(self) -> float:
-        return goal_diameter(self) if CATALOGUE[self.type].kind == "goal" else self.size[1]
-
-
-def goal_diameter(obj: Placed) -> float:
-    """Goals are spheres whose diameter is the size's x (Animal-AI scales them uniformly)."""
-    return obj.size[0]
+        return goal_diameter(self) if CATALOGUE[self.type].is_goal else self.size[1]
 
 
 def footprint_half_extents(obj_type: str, size, rotation: float) -> tuple[float, float]:
     """Half extents in (x, z) of the axis-aligned box around the rotated footprint."""
-    if CATALOGUE[obj_type].kind in ("goal", "agent"):
+    if CATALOGUE[obj_type].is_goal or CATALOGUE[obj_type].kind == "agent":
         r = size[0] / 2
         return r, r
     w, d = size[0] / 2, size[2] / 2
@@ -85,7 +80,7 @@ def footprint_half_extents(obj_type: str, size, rotation: float) -> tuple[float,
 
 
 def _overlaps(a: Placed, b: Placed) -> bool:
-    if CATALOGUE[a.type].kind == "zone" or CATALOGUE[b.type].kind == "zone":
+    if CATALOGUE[a.type].is_zone or CATALOGUE[b.type].is_zone:
         return False  # zones are floor markings; objects may stand on them
     ax, az = footprint_half_extents(a.type, a.size, a.rotation)
     bx, bz = footprint_half_extents(b.type, b.size, b.rotation)
@@ -106,7 +101,7 @@ def _draw_size(item: Item, k: int, rng: np.random.Generator) -> tuple[float, flo
         lo, hi = spec.size_min[axis], spec.size_max[axis]
         v = None if given is None else given.as_tuple()[axis]
         comps.append(float(rng.uniform(lo, hi)) if v is None or v == RANDOM else v)
-    if spec.kind == "goal":  # spheres: one diameter
+    if spec.is_goal:  # spheres: one diameter
         comps = [comps[0]] * 3
     return spec.clamp_size(tuple(comps))
 

@@ -1,4 +1,6 @@
-"""What an arena looks like: colours, lights, the unlit goal material, the sand floor.
+"""What an arena looks like: lights, the unlit goal material, the fences, the sand floor.
+
+Each object type's own colour is in its catalogue row (``catalogue.py``).
 
 Colours follow Animal-AI's Unity assets (repository Kinds-of-Intelligence-CFI/animal-ai-unity,
 cited per value below). Goals there are unlit: their materials have a black base colour and
@@ -43,18 +45,8 @@ def unlit_rgba(screen_rgb: tuple[int, int, int], alpha: float = 1.0) -> tuple[fl
     return (*(c / scale for c in screen_rgb), alpha)
 
 
-GOAL_RGBA = {
-    "GoodGoal": unlit_rgba(GOAL_SCREEN_RGB["GoodGoal"]),
-    "GoodGoalBounce": unlit_rgba(GOAL_SCREEN_RGB["GoodGoal"]),
-    "GoodGoalMulti": unlit_rgba(GOAL_SCREEN_RGB["GoodGoalMulti"]),
-    "GoodGoalMultiBounce": unlit_rgba(GOAL_SCREEN_RGB["GoodGoalMulti"]),
-    "BadGoal": unlit_rgba(GOAL_SCREEN_RGB["BadGoal"]),
-    "BadGoalBounce": unlit_rgba(GOAL_SCREEN_RGB["BadGoal"]),
-}
-
-# -------------------------------------------------------------------- zones, blocks (lit)
-ZONE_RGBA = {"DeathZone": (0.85, 0.05, 0.05, 1.0), "HotZone": (1.0, 0.55, 0.1, 1.0)}
-BLOCK_RGBA = {"LightBlock": (0.72, 0.55, 0.35, 1.0), "HeavyBlock": (0.45, 0.33, 0.2, 1.0)}
+# ------------------------------------------------------------- transparent walls, tunnels
+TRANSPARENT_ALPHA = 0.3
 
 # --------------------------------------------------------------------------- outer fences
 # Near-white and lit, a little self-lit: the fence material

@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from sipp_pomdp.arena.builders import BUILDERS, bounce_velocity, mujoco_pos
+from sipp_pomdp.arena.builders import bounce_velocity, goal_diameter, mujoco_pos
 from sipp_pomdp.arena.catalogue import CATALOGUE
-from sipp_pomdp.arena.layout import ARENA_SIZE, Placed, goal_diameter
+from sipp_pomdp.arena.layout import ARENA_SIZE, Placed
 from sipp_pomdp.arena import look
 
 TIMESTEP = 0.005  # physics seconds per mj_step
@@ -80,6 +80,7 @@ class Goal:
 @dataclass(frozen=True)
 class Zone:
     type: str
+    kind: str  # "death_zone" or "hot_zone" (the catalogue row's)
     centre: tuple[float, float]  # MuJoCo (x, y)
     half: tuple[float, float]  # half width, half depth in the zone's frame
     yaw: float  # radians
@@ -228,18 +229,17 @@ def build_world(agent: Placed, objects: list[Placed], quality: str = "fast",
     goals_spec, zones, bounce_specs = [], [], []
     for n, obj in enumerate(objects):
         name = f"{obj.type}_{n}"
-        BUILDERS[obj.type](wb, spec, obj, name)
-        kind = CATALOGUE[obj.type].kind
-        if kind == "goal":
+        row = CATALOGUE[obj.type]
+        row.build(wb, spec, obj, name)
+        if row.is_goal:
             size = goal_diameter(obj)
-            good = obj.type.startswith("GoodGoal")
-            multi = "Multi" in obj.type
-            goals_spec.append((name, obj.type, size / 2, size if good else -size, not multi, multi))
-            if obj.type.endswith("Bounce"):
+            multi = row.kind == "multi"
+            goals_spec.append((name, obj.type, size / 2, -size if row.kind == "bad" else size, not multi, multi))
+            if row.bounces:
                 bounce_specs.append((name, bounce_velocity(obj)))
-        elif kind == "zone":
+        elif row.is_zone:
             pos = mujoco_pos(obj)
-            zones.append(Zone(obj.type, (pos[0], pos[1]), (obj.size[0] / 2, obj.size[2] / 2),
+            zones.append(Zone(obj.type, row.kind, (pos[0], pos[1]), (obj.size[0] / 2, obj.size[2] / 2),
                               math.radians(-obj.rotation)))
 
     model = spec.compile()
