@@ -22,7 +22,7 @@ import numpy as np
 from tqdm import tqdm
 
 from sipp_pomdp.agent import load_policy
-from sipp_pomdp.arena.cli import arena_files  # -> sipp_pomdp.arena.files when the arena's move lands
+from sipp_pomdp.arena.files import arena_files
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import game_name, make_atari_env
 from sipp_pomdp.envs import resolve_arena
