@@ -91,3 +91,25 @@ def writable_folder_problem(folder) -> str | None:
             return None
     except OSError as exc:
         return f"cannot write in {folder}: {exc.strerror or exc}"
+
+
+class UsageError(Exception):
+    """A bad command line (exit code 2, as argparse's own errors). Here, at the bottom of the
+    package, so that the commands' library code can raise it without importing the CLI."""
+
+
+def check_output_path(path, option: str) -> Path:
+    """Fail before any work if ``path`` cannot be written (its folder is made if missing)."""
+    path = Path(path)
+    if path.is_dir():
+        raise UsageError(f"{option} {path}: is a folder; give a file name")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"{option} {path}: cannot make its folder: {exc.strerror or exc}") from None
+    problem = writable_folder_problem(path.parent)
+    if problem is None and path.exists() and not os.access(path, os.W_OK):
+        problem = "the file is not writable"
+    if problem:
+        raise UsageError(f"{option} {path}: {problem}")
+    return path

@@ -8,12 +8,13 @@ from collections import Counter
 import pytest
 
 from sipp_pomdp.bench import peers
+from sipp_pomdp.cli import bench as bench_cli
 
 
 def parse(argv):
     parser = argparse.ArgumentParser()
-    peers.add_arguments(parser)
-    return parser.parse_args(argv)
+    bench_cli.add_arguments(parser)
+    return parser.parse_args(["peers", *argv])
 
 
 def test_schedule_measures_every_cell_once_per_round_and_rotates_the_order():
@@ -35,8 +36,8 @@ def test_systems_resolve_groups_and_reject_unknown_names():
     assert len(peers.resolve_systems(["all"])) == 8
     with pytest.raises(ValueError, match="unknown system 'maze'.*memory_maze_9x9"):
         peers.resolve_systems(["maze"])
-    assert peers.run(parse(["--systems", "maze"])) == 2
-    assert peers.run(parse(["--vector", "1"])) == 2
+    assert bench_cli.run(parse(["--systems", "maze"])) == 2
+    assert bench_cli.run(parse(["--vector", "1"])) == 2
 
 
 def test_each_system_gets_its_environment_before_it_starts():
@@ -92,7 +93,7 @@ def test_missing_peer_is_skipped_with_the_install_line(monkeypatch, capsys):
     real = importlib.util.find_spec
     monkeypatch.setattr(importlib.util, "find_spec",
                         lambda name, *a: None if name in ("memory_maze", "gym") else real(name, *a))
-    assert peers.run(parse(["--systems", "memory_maze_9x9"])) == 2
+    assert bench_cli.run(parse(["--systems", "memory_maze_9x9"])) == 2
     out = capsys.readouterr()
     assert "MemoryMaze-9x9: skipped" in out.out and "install the bench extra: pip install 'sipp-pomdp[bench]'" in out.out
     assert "nothing to measure" in out.err
@@ -104,7 +105,7 @@ def test_a_short_run_measures_ours_in_its_own_process_and_skips_a_missing_peer(m
     path = tmp_path / "out.csv"
     args = parse(["--systems", "goal", "miniworld_maze", "--sizes", "16", "--vector", "--steps", "20",
                   "--rounds", "1", "--csv", str(path)])
-    assert peers.run(args) == 0
+    assert bench_cli.run(args) == 0
     out = capsys.readouterr().out
     assert "MiniWorld-Maze: skipped" in out and "[1/1 round 1" in out and "wrote" in out
     with open(path, newline="") as f:

@@ -82,10 +82,10 @@ def test_random_atari_baseline_acts_over_the_games_minimal_action_set():
     uniform over the actions the agents choose from, and reproducible by seed."""
     import numpy as np
 
-    from sipp_pomdp.run.evaluate import RandomPolicy, _random_atari_policy
+    from sipp_pomdp.run.evaluate import RandomPolicy, random_atari_policy
 
-    assert _random_atari_policy("Gravitar").num_actions == 18
-    pong = _random_atari_policy("Pong")
+    assert random_atari_policy("Gravitar").num_actions == 18
+    pong = random_atari_policy("Pong")
     assert pong.num_actions == 6
     acts = pong.act(np.zeros((200, 1)), rngs=[np.random.default_rng(k) for k in range(200)])
     assert set(acts.tolist()) == set(range(6))

@@ -12,13 +12,15 @@ from sipp_pomdp.run import report
 
 
 def main(argv):
-    """Run `sipp-pomdp report ...` through the command's own parser (as cli.py does)."""
+    """Run `sipp-pomdp report ...` through the command's own parser (as the CLI does)."""
     import argparse
+
+    from sipp_pomdp.cli import report as report_cli
 
     assert argv[0] == "report"
     parser = argparse.ArgumentParser(prog="sipp-pomdp report")
-    report.add_arguments(parser)
-    return report.run(parser.parse_args(argv[1:]))
+    report_cli.add_arguments(parser)
+    return report_cli.run(parser.parse_args(argv[1:]))
 
 
 def make_run(root: Path, name: str, task: str, agent: str, seed: int, steps, values,

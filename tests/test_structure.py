@@ -38,12 +38,12 @@ def _inside(module: str, package: str) -> bool:
 
 def test_arena_imports_nothing_above_it():
     """arena/ is the bottom half: it reads the shipped data folders and nothing else of the package
-    (arena/cli.py also takes the top-level CLI's error helpers, UsageError and check_output_path)."""
+    (its command line lives in cli/arena.py)."""
     files = sorted((PACKAGE / "arena").glob("*.py"))
     assert len(files) > 5
     upward = {}
     for path in files:
-        allowed = ["sipp_pomdp.arena", "sipp_pomdp.data"] + (["sipp_pomdp.cli"] if path.name == "cli.py" else [])
+        allowed = ["sipp_pomdp.arena", "sipp_pomdp.data"]
         bad = sorted(m for m in _sipp_imports(path)
                      if m != "sipp_pomdp" and not any(_inside(m, a) for a in allowed))
         if bad:

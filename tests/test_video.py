@@ -98,12 +98,14 @@ def test_training_videos_are_due_every_n_live_steps(tmp_path):
 
 
 def record_cli(argv):
-    """`sipp-pomdp record ...` through the command's own parser (as cli.py runs it)."""
+    """`sipp-pomdp record ...` through the command's own parser (as the CLI runs it)."""
     import argparse
 
+    from sipp_pomdp.cli import record as record_cli
+
     parser = argparse.ArgumentParser(prog="sipp-pomdp record")
-    video.add_arguments(parser)
-    return video.run(parser.parse_args(argv))
+    record_cli.add_arguments(parser)
+    return record_cli.run(parser.parse_args(argv))
 
 
 def test_record_random_atari_episodes(tmp_path, capsys):

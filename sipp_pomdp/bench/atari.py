@@ -20,33 +20,12 @@ The machine is shared, so compare figures from one run only.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import os
 import sys
 import time
 from pathlib import Path
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--game", default="Gravitar", help="ALE game (default: Gravitar)")
-    parser.add_argument("--agent", default="atari_rnd", help="agent preset to train (default: atari_rnd)")
-    parser.add_argument("--envs", type=int, nargs="+", default=[8, 32], metavar="N",
-                        help="numbers of envs to measure (default: 8 32)")
-    parser.add_argument("--env-seconds", type=float, default=5.0,
-                        help="seconds to step each raw env configuration (default: 5)")
-    parser.add_argument("--iterations", type=int, default=3,
-                        help="timed training iterations (rollout + update) per configuration (default: 3)")
-    parser.add_argument("--n-steps", type=int, default=None,
-                        help="override the preset's ppo.n_steps (rollout length per env)")
-    parser.add_argument("--threads", type=int, default=0,
-                        help="torch threads for the update; 0 = the trainer's default (the free cores)")
-    parser.add_argument("--precisions", nargs="+", choices=("auto", "fp32", "bf16"), default=["fp32", "auto"],
-                        help="train.precision of each training measurement (default: fp32 auto)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=None,
-                        help="also write the results as CSV (.csv) or JSON (.json)")
 
 
 def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
@@ -125,46 +104,48 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
         ppo.close()
 
 
-def run(args: argparse.Namespace) -> int:
+def run(game="Gravitar", agent="atari_rnd", envs=(8, 32), env_seconds=5.0, iterations=3, n_steps=None, threads=0,
+        precisions=("fp32", "auto"), seed=0, out=None) -> int:
+    """The Atari benchmark; results also to ``out`` (a Path: .csv or .json)."""
     import torch
 
     from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
     from sipp_pomdp.atari import rom_id
 
-    if any(n < 1 for n in args.envs) or args.iterations < 1 or args.env_seconds <= 0:
+    if any(n < 1 for n in envs) or iterations < 1 or env_seconds <= 0:
         print("error: --envs values and --iterations must be >= 1 and --env-seconds > 0", file=sys.stderr)
         return 2
     try:
-        rom_id(args.game)
+        rom_id(game)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    print(f"bench atari: {args.game}, agent {args.agent}, torch {torch.__version__}, {os.cpu_count()} cores "
+    print(f"bench atari: {game}, agent {agent}, torch {torch.__version__}, {os.cpu_count()} cores "
           f"(load average {os.getloadavg()[0]:.1f}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'}); "
           "agent steps/s (4 frames each)", flush=True)
-    precisions = list(dict.fromkeys(resolve(p, "cpu")[0] for p in args.precisions))
+    precisions = list(dict.fromkeys(resolve(p, "cpu")[0] for p in precisions))
     rows = []
-    for n in args.envs:
-        vector = measure_vector_env(args.game, n, args.env_seconds, args.seed)
-        single = measure_single_envs(args.game, n, args.env_seconds, args.seed)
+    for n in envs:
+        vector = measure_vector_env(game, n, env_seconds, seed)
+        single = measure_single_envs(game, n, env_seconds, seed)
         print(f"  {n:3d} envs: vector env {vector:8.0f}/s   single envs {single:8.0f}/s", flush=True)
         for precision in precisions:
-            train, threads = measure_training(args.game, args.agent, n, args.iterations, args.seed, args.n_steps,
-                                              args.threads or None, precision)
-            rows.append({"game": args.game, "agent": args.agent, "num_envs": n, "precision": precision,
-                         "update_threads": threads, "vector_env_sps": round(vector, 1),
+            train, used_threads = measure_training(game, agent, n, iterations, seed, n_steps,
+                                              threads or None, precision)
+            rows.append({"game": game, "agent": agent, "num_envs": n, "precision": precision,
+                         "update_threads": used_threads, "vector_env_sps": round(vector, 1),
                          "single_envs_sps": round(single, 1), "train_sps": round(train, 1),
                          "train_over_vector_env": round(train / vector, 4)})
-            print(f"       training in {precision}: {train:7.1f}/s ({threads} update threads)   "
+            print(f"       training in {precision}: {train:7.1f}/s ({used_threads} update threads)   "
                   f"training / vector env = {train / vector:.3f}", flush=True)
-    if args.out is not None:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        if args.out.suffix == ".json":
-            args.out.write_text(json.dumps(rows, indent=2) + "\n")
+    if out is not None:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        if out.suffix == ".json":
+            out.write_text(json.dumps(rows, indent=2) + "\n")
         else:
-            with open(args.out, "w", newline="") as f:
+            with open(out, "w", newline="") as f:
                 writer = csv.DictWriter(f, fieldnames=list(rows[0]))
                 writer.writeheader()
                 writer.writerows(rows)
-        print(f"wrote {args.out}")
+        print(f"wrote {out}")
     return 0

@@ -22,23 +22,9 @@ memory over N steps.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import os
 import time
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: every task)")
-    parser.add_argument("--steps", type=int, default=1000, help="agent steps per measurement round")
-    parser.add_argument("--rounds", type=int, default=3, help="alternating env/raw rounds (best is kept)")
-    parser.add_argument("--processes", type=int, nargs="*", default=[2],
-                        help="independent processes stepping at the same time (none: skip)")
-    parser.add_argument("--seconds", type=float, default=8.0, help="wall-clock window of a --processes measurement")
-    parser.add_argument("--vector", type=int, nargs="*", default=[2, 4, 8], help="vector env sizes")
-    parser.add_argument("--vector-steps", type=int, default=300, help="vector steps per measurement")
-    parser.add_argument("--memory-steps", type=int, default=0, help="also track RSS over this many steps")
-    parser.add_argument("--csv", default=None, help="write the results here as CSV")
 
 
 def env_rate(env, actions) -> float:
@@ -180,16 +166,18 @@ def _rss_mb() -> float:
     return float("nan")
 
 
-def run(args) -> int:
+def run(tasks=None, steps=1000, rounds=3, processes=(2,), seconds=8.0, vector=(2, 4, 8), vector_steps=300,
+        memory_steps=0, csv_path=None) -> int:
+    """The env benchmark; ``tasks`` None: every task; results also to the CSV file ``csv_path``."""
     import numpy as np
 
     from sipp_pomdp.arena.env import ArenaEnv
     from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
     from sipp_pomdp.envs import TASKS, resolve_arena
 
-    tasks = args.tasks or list(TASKS)
+    tasks = tasks or list(TASKS)
     rows = []
-    print(f"env benchmark: 84x84, frame-skip 2, {args.steps} steps x {args.rounds} rounds, "
+    print(f"env benchmark: 84x84, frame-skip 2, {steps} steps x {rounds} rounds, "
           f"LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', '0 (default)')}")
     print(f"{'task':<22} {'env steps/s':>12} {'raw MuJoCo':>11} {'ratio':>6}")
     for task in tasks:
@@ -198,10 +186,10 @@ def run(args) -> int:
         env.reset(seed=0)
         env_rate(env, rng.integers(0, 9, size=100))  # warm up
         env_best, raw_best = 0.0, 0.0
-        for k in range(args.rounds):
+        for k in range(rounds):
             # Both loops play the same actions from the same start; the episode is long
             # enough (1000 steps) that the env does not reset within a round.
-            actions = rng.integers(0, 9, size=args.steps)
+            actions = rng.integers(0, 9, size=steps)
             env.reset(seed=k)
             start_state = (env.data.qpos.copy(), env.data.qvel.copy())
             env_best = max(env_best, env_rate(env, actions))
@@ -214,23 +202,22 @@ def run(args) -> int:
         env.close()
     print(f"(GL backend: {backend_in_use()}, renderer: {renderer})")
 
-    if args.processes or args.vector:
+    if processes or vector:
         task = tasks[0]
-        seconds = args.seconds
         one = _independent_rate(task, 1, seconds)
         print(f"\nscaling ({task}; {os.cpu_count()} CPUs): one process steps {one:.0f}/s")
         rows.append({"measure": "processes", "task": task, "envs": 1, "steps_per_s": round(one, 1),
                      "raw_mujoco_per_s": "", "ratio": 1.0})
         print(f"{'measure':<34} {'total steps/s':>14} {'x one':>6}")
-        for n in args.processes:
+        for n in processes:
             rate = _independent_rate(task, n, seconds)
             rows.append({"measure": "processes", "task": task, "envs": n, "steps_per_s": round(rate, 1),
                          "raw_mujoco_per_s": "", "ratio": round(rate / one, 3)})
             print(f"{f'{n} independent processes':<34} {rate:>14.0f} {rate / one:>6.2f}")
-        if args.vector:
-            times = [_step_times(task, seed, args.vector_steps) for seed in range(max(args.vector))]
-        for n in args.vector:
-            rate = _vector_rate(task, n, args.vector_steps)
+        if vector:
+            times = [_step_times(task, seed, vector_steps) for seed in range(max(vector))]
+        for n in vector:
+            rate = _vector_rate(task, n, vector_steps)
             bound = lockstep_bound(times[:n])
             rows.append({"measure": "vector", "task": task, "envs": n, "steps_per_s": round(rate, 1),
                          "raw_mujoco_per_s": "", "ratio": round(rate / one, 3)})
@@ -239,26 +226,26 @@ def run(args) -> int:
             print(f"{f'async vector env of {n} (lockstep)':<34} {rate:>14.0f} {rate / one:>6.2f}"
                   f"   lockstep bound {bound:.0f}/s with a free core per copy")
 
-    if args.memory_steps:
+    if memory_steps:
         env = ArenaEnv(resolve_arena(tasks[0]))
         env.reset(seed=0)
         rng = np.random.default_rng(0)
         samples = []
-        chunk = max(args.memory_steps // 10, 1)
+        chunk = max(memory_steps // 10, 1)
         for i in range(10):
             env_rate(env, rng.integers(0, 9, size=chunk))
             samples.append(_rss_mb())
-        print(f"\nresident memory over {args.memory_steps} steps (MB, every {chunk}): "
+        print(f"\nresident memory over {memory_steps} steps (MB, every {chunk}): "
               + " ".join(f"{s:.0f}" for s in samples))
         print(f"growth after the first tenth: {samples[-1] - samples[0]:+.1f} MB")
         rows.append({"measure": "memory_growth_mb", "task": tasks[0], "envs": 1,
                      "steps_per_s": round(samples[-1] - samples[0], 1), "raw_mujoco_per_s": "", "ratio": ""})
         env.close()
 
-    if args.csv:
-        with open(args.csv, "w", newline="") as f:
+    if csv_path:
+        with open(csv_path, "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(rows[0]))
             writer.writeheader()
             writer.writerows(rows)
-        print(f"wrote {args.csv}")
+        print(f"wrote {csv_path}")
     return 0

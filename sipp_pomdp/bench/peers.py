@@ -22,7 +22,6 @@ skipped with the install line. Peers run with the environment you give them;
 
 from __future__ import annotations
 
-import argparse
 import csv
 import io
 import importlib.util
@@ -63,26 +62,6 @@ PEERS = {
 MINIWORLD_IDS = {"miniworld_maze": "MiniWorld-Maze-v0", "miniworld_fourrooms": "MiniWorld-FourRooms-v0"}
 ALIASES = {"ours": OURS, "peers": tuple(PEERS), "all": OURS + tuple(PEERS)}
 
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--systems", nargs="+", default=["all"],
-                        help=f"what to measure: our tasks ({', '.join(OURS)}), peers ({', '.join(PEERS)}), "
-                             "or the groups ours, peers, all (default: all)")
-    parser.add_argument("--steps", type=int, default=1000,
-                        help="agent steps per measurement (a vector env's total over its copies)")
-    parser.add_argument("--rounds", type=int, default=3, help="alternating rounds over all systems (best is kept)")
-    parser.add_argument("--sizes", type=int, nargs="+", default=[84, 64], help="frame sizes (square)")
-    parser.add_argument("--vector", type=int, nargs="*", default=[2, 4],
-                        help="AsyncVectorEnv sizes besides one process (none: one process only)")
-    parser.add_argument("--frame-stack", type=int, default=1,
-                        help="stack this many frames in every system's vector env (default 1: plain frames)")
-    parser.add_argument("--lp-num-threads", default=None,
-                        help="set LP_NUM_THREADS for every system (default: ours sets 0, peers keep yours)")
-    parser.add_argument("--timeout", type=float, default=900, help="seconds one measurement may take")
-    parser.add_argument("--csv", default=None, help="write the table here as CSV")
-
-
-# --------------------------------------------------------------------- systems
 
 def resolve_systems(names: list[str]) -> list[str]:
     """Expand groups, keep order, drop repeats; a clear error for an unknown name."""
@@ -368,21 +347,24 @@ def write_csv(rows: list[dict], path: str) -> None:
 
 # ------------------------------------------------------------------------- run
 
-def _check_args(args) -> None:
-    if args.steps < 1 or args.rounds < 1:
+def check_options(steps: int, rounds: int, sizes, vector, frame_stack: int) -> None:
+    """A ValueError naming the option that is out of range."""
+    if steps < 1 or rounds < 1:
         raise ValueError("--steps and --rounds must be >= 1")
-    if not args.sizes or any(s < 8 for s in args.sizes):
+    if not sizes or any(s < 8 for s in sizes):
         raise ValueError("--sizes must be one or more sizes >= 8")
-    if any(n < 2 for n in args.vector):
+    if any(n < 2 for n in vector):
         raise ValueError("--vector sizes must be >= 2 (one process is always measured)")
-    if args.frame_stack < 1:
+    if frame_stack < 1:
         raise ValueError("--frame-stack must be >= 1")
 
 
-def run(args) -> int:
+def run(systems=("all",), steps=1000, rounds=3, sizes=(84, 64), vector=(2, 4), frame_stack=1, lp_num_threads=None,
+        timeout=900.0, csv_path=None) -> int:
+    """The peers benchmark; the table also to the CSV file ``csv_path``."""
     try:
-        _check_args(args)
-        systems = resolve_systems(args.systems)
+        check_options(steps, rounds, sizes, vector, frame_stack)
+        systems = resolve_systems(systems)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -397,17 +379,17 @@ def run(args) -> int:
         print("error: nothing to measure", file=sys.stderr)
         return 2
 
-    sizes = list(dict.fromkeys(args.sizes))
-    env_counts = [1] + [n for n in dict.fromkeys(args.vector) if n != 1]
-    cells = schedule(available, sizes, env_counts, args.rounds)
-    if args.lp_num_threads is not None:
-        lp = f"{args.lp_num_threads} (--lp-num-threads, every system)"
+    sizes = list(dict.fromkeys(sizes))
+    env_counts = [1] + [n for n in dict.fromkeys(vector) if n != 1]
+    cells = schedule(available, sizes, env_counts, rounds)
+    if lp_num_threads is not None:
+        lp = f"{lp_num_threads} (--lp-num-threads, every system)"
     elif "LP_NUM_THREADS" in os.environ:
         lp = f"{os.environ['LP_NUM_THREADS']} (from the environment, every system)"
     else:
         lp = "ours 0 (its default), peers unset (llvmpipe's default)"
     print(f"peers benchmark: {len(available)} systems, sizes {sizes}, processes {env_counts}, "
-          f"{args.steps} random-action steps x {args.rounds} rounds = {len(cells)} measurements; "
+          f"{steps} random-action steps x {rounds} rounds = {len(cells)} measurements; "
           f"LP_NUM_THREADS: {lp}; {os.cpu_count()} CPUs", flush=True)
 
     results: dict = {}
@@ -419,8 +401,8 @@ def run(args) -> int:
         prefix = (f"[{i}/{len(cells)} round {cell.round + 1} {time.perf_counter() - start:5.0f}s] "
                   f"{cell.size}px x{cell.envs} {label(cell.system):<22}")
         try:
-            result = run_measurement(cell.system, cell.size, cell.envs, args.steps, args.frame_stack,
-                                     args.lp_num_threads, args.timeout)
+            result = run_measurement(cell.system, cell.size, cell.envs, steps, frame_stack,
+                                     lp_num_threads, timeout)
         except MeasurementError as exc:
             failed[cell.system] = str(exc)
             print(f"{prefix} FAILED ({exc}); skipping {label(cell.system)} from here on", flush=True)
@@ -433,9 +415,9 @@ def run(args) -> int:
     print("\nagent steps/s with random actions (best of rounds); /PEER = ours over that peer, same size "
           "and process count; /raw = ours over the raw MuJoCo loop; x 1 proc = over one process\n")
     print(format_table(rows))
-    if args.csv and rows:
-        write_csv(rows, args.csv)
-        print(f"\nwrote {args.csv}")
+    if csv_path and rows:
+        write_csv(rows, csv_path)
+        print(f"\nwrote {csv_path}")
     for system, why in failed.items():
         print(f"\n{label(system)} failed: {why}", file=sys.stderr)
     return 1 if failed or not rows else 0

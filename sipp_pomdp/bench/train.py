@@ -26,7 +26,6 @@ seconds per iteration, live and replayed alike.
 
 from __future__ import annotations
 
-import argparse
 import functools
 import json
 import os
@@ -34,145 +33,46 @@ import sys
 import time
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--task", default="goal", help="arena task (default goal)")
-    parser.add_argument("--num-envs", type=int, default=8, help="envs (default 8)")
-    parser.add_argument("--n-steps", type=int, default=128, help="steps per env per rollout (default 128)")
-    parser.add_argument("--iterations", type=int, default=3, help="timed iterations per variant (default 3)")
-    parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
-    parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
-    parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
-    parser.add_argument("--device", default="cpu", help="torch device of both learners, e.g. cuda (default cpu)")
-    parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
-                        help="our learner's train.precision (default auto, as train); SB3 runs fp32")
-    parser.add_argument("--variants", nargs="*",
-                        default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
-                        help="which to run (default all)")
-    parser.add_argument("--json", metavar="FILE", help="also write the results here")
-
-
-class Ours:
-    """This package's PPO, one iteration at a time."""
-
-    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
-                 replay_prob: float | None, env_workers: int, precision: str, device: str):
-        import torch
-
-        from sipp_pomdp.agent.config import resolve_config, with_precision
-        from sipp_pomdp.run.envs import make_env_fns, training_seeds
-        from sipp_pomdp.agent.ppo import PPO
-
-        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
-        preset = "ppo"
-        if replay_prob is not None:
-            preset = "sipp_replay"
-            sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
-        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
-        config, _ = with_precision(config, device)
-        torch.manual_seed(0)
-        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
-                       env_workers=env_workers, precision=config["train"]["precision"])
-        self.ppo.start(training_seeds(0, num_envs))
-
-    def iteration(self) -> tuple[float, float, float]:
-        """-> (seconds, of which collecting, replay fraction)."""
-        start = time.perf_counter()
-        stats = self.ppo.collect()
-        collected = time.perf_counter()
-        self.ppo.compute_advantages()
-        self.ppo.update()
-        return time.perf_counter() - start, collected - start, stats["replay_fraction"]
-
-    def close(self) -> None:
-        self.ppo.close()
-
-
-class SB3:
-    """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
-
-    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool, device: str):
-        import torch
-        from stable_baselines3 import PPO as SB3PPO
-        from stable_baselines3.common.callbacks import BaseCallback
-        from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
-
-        from sipp_pomdp.agent.config import resolve_config
-        from sipp_pomdp.envs import make_env
-
-        cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
-        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "decision_period", "max_steps", "reward", "quality")
-                      if k in cfg["env"]}
-        ppo_cfg = cfg["agent"]["ppo"]
-        fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
-        self.venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns),
-                                  n_stack=4)
-        self.batch = n_steps * num_envs
-        minibatch = -(-self.batch // ppo_cfg["minibatches"])  # the same 7 minibatches per epoch
-
-        class Clock(BaseCallback):
-            def _on_rollout_end(self) -> None:
-                self.collected = time.perf_counter()
-
-            def _on_step(self) -> bool:
-                return True
-
-        self.clock = Clock()
-        torch.manual_seed(0)
-        self.model = SB3PPO("CnnPolicy", self.venv, n_steps=n_steps, batch_size=minibatch,
-                            n_epochs=ppo_cfg["epochs"], learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"],
-                            gae_lambda=ppo_cfg["gae_lambda"], clip_range=ppo_cfg["clip"],
-                            clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
-                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device=device,
-                            seed=0, verbose=0)
-        self.first = True
-
-    def iteration(self) -> tuple[float, float, float]:
-        start = time.perf_counter()
-        self.model.learn(total_timesteps=self.batch, callback=self.clock, reset_num_timesteps=self.first)
-        self.first = False
-        return time.perf_counter() - start, self.clock.collected - start, 0.0
-
-    def close(self) -> None:
-        self.venv.close()
-
-
-def run(args: argparse.Namespace) -> int:
+def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threads=0, env_workers=None, device="cpu",
+        precision="auto", variants=("ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"),
+        json_path=None) -> int:
+    """The training benchmark; results also to the JSON file ``json_path``."""
     import torch
 
     from sipp_pomdp.agent.ppo import auto_threads
     from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
 
-    threads = args.threads or auto_threads()
-    if args.device.startswith("cuda") and not torch.cuda.is_available():
-        print(f"bench train: error: --device {args.device}: CUDA is not available here", file=sys.stderr)
+    threads = threads or auto_threads()
+    if device.startswith("cuda") and not torch.cuda.is_available():
+        print(f"bench train: error: --device {device}: CUDA is not available here", file=sys.stderr)
         return 2
-    precision, why = resolve(args.precision, args.device)
+    precision, why = resolve(precision, device)
     cores = os.cpu_count() or 1
-    workers = args.env_workers if args.env_workers is not None else (min(args.num_envs, cores) if cores > 1 else 0)
+    workers = env_workers if env_workers is not None else (min(num_envs, cores) if cores > 1 else 0)
     torch.set_num_threads(threads)
-    batch = args.n_steps * args.num_envs
-    device_name = torch.cuda.get_device_name(torch.device(args.device)) if args.device.startswith("cuda") else "CPU"
-    print(f"bench train: device {args.device} ({device_name}), {args.task}, {args.num_envs} envs x {args.n_steps} steps = {batch} agent steps per "
-          f"iteration, 4 epochs x 7 minibatches, {args.iterations} timed iterations each; torch {torch.__version__}, "
+    batch = n_steps * num_envs
+    device_name = torch.cuda.get_device_name(torch.device(device)) if device.startswith("cuda") else "CPU"
+    print(f"bench train: device {device} ({device_name}), {task}, {num_envs} envs x {n_steps} steps = {batch} agent steps per "
+          f"iteration, 4 epochs x 7 minibatches, {iterations} timed iterations each; torch {torch.__version__}, "
           f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores); ours in {precision} "
           f"({why}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'})", flush=True)
     import warnings
 
     warnings.filterwarnings("ignore", message=".*mini-batch size.*")  # SB3: 1024 = 6 x 147 + 142, as ours
     runners = {}
-    for variant in args.variants:
+    for variant in variants:
         if variant.startswith("sb3"):
-            runners[variant] = SB3(args.task, args.num_envs, args.n_steps, args.max_steps,
-                                   subproc=variant == "sb3-subproc", device=args.device)
+            runners[variant] = SB3(task, num_envs, n_steps, max_steps,
+                                   subproc=variant == "sb3-subproc", device=device)
         else:
             prob = {"ours": None, "ours-fp32": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
-            runners[variant] = Ours(args.task, args.num_envs, args.n_steps, args.max_steps, threads, prob, workers,
-                                    "fp32" if variant == "ours-fp32" else precision, args.device)
+            runners[variant] = Ours(task, num_envs, n_steps, max_steps, threads, prob, workers,
+                                    "fp32" if variant == "ours-fp32" else precision, device)
     # round-robin, one iteration each, so that the machine's drift hits every variant alike;
     # round 0 warms up (and fills the REPLAY buffer) and is not counted
     timings = {v: [] for v in runners}
     try:
-        for round_ in range(args.iterations + 1):
+        for round_ in range(iterations + 1):
             for variant, runner in runners.items():
                 seconds, collecting, fraction = runner.iteration()
                 if round_ > 0:
@@ -202,11 +102,11 @@ def run(args: argparse.Namespace) -> int:
         if "ours" in results and variant in results:
             extra = results[variant]["seconds_per_iteration"] / results["ours"]["seconds_per_iteration"] - 1
             print(f"{variant} wall time per iteration vs ours: {100 * extra:+.1f}%")
-    if args.json:
+    if json_path:
         from pathlib import Path
 
         from sipp_pomdp.files import atomic_write
 
-        atomic_write(Path(args.json), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
+        atomic_write(Path(json_path), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
                                                        "results": results}, indent=2) + "\n")
     return 0

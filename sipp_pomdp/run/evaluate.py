@@ -11,45 +11,20 @@ a pass mark, the pass rate per arena.
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
-import sys
 import warnings
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from sipp_pomdp.agent import load_policy
-from sipp_pomdp.arena.files import arena_files
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
-from sipp_pomdp.atari import game_name, make_atari_env
-from sipp_pomdp.envs import resolve_arena
+from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.envs import evaluation_seeds, make_env_fns
 
 Z95 = 1.959963984540054
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("source", metavar="RUN_DIR|CHECKPOINT|random",
-                        help="a run directory, a checkpoint (.pt), or 'random' (uniform actions; needs "
-                             "--task, --arena or --atari)")
-    parser.add_argument("--episodes", type=int, default=None,
-                        help="episodes to play (default 100; with several arena files: per arena, default 1)")
-    parser.add_argument("--num-envs", type=int, default=8, help="envs played side by side (default 8)")
-    env = parser.add_mutually_exclusive_group()
-    env.add_argument("--task", help="evaluate on this task instead of the one trained on")
-    env.add_argument("--arena", metavar="FILE", nargs="+",
-                     help="evaluate on these arena files or folders instead; with several files, every arena "
-                          "of every file is played and scored against its pass mark, as in the competition")
-    env.add_argument("--atari", metavar="GAME",
-                     help="an ALE game under the run's protocol (with 'random': the random-policy baseline)")
-    parser.add_argument("--lenient", action="store_true", help="skip unknown object types in arena files")
-    parser.add_argument("--deterministic", action="store_true", help="take the most probable action")
-    parser.add_argument("--device", default="cpu", help="torch device (default cpu)")
-    parser.add_argument("--output", metavar="FILE.json", help="also write the results as JSON here")
 
 
 class RandomPolicy:
@@ -66,65 +41,7 @@ class RandomPolicy:
         return np.array([int(r.integers(self.num_actions)) for r in rngs])
 
 
-def run(args: argparse.Namespace) -> int:
-    from sipp_pomdp.cli import check_output_path  # cli imports this module: a real cycle
-
-    if (args.episodes is not None and args.episodes < 1) or args.num_envs < 1:
-        print("sipp-pomdp evaluate: error: --episodes and --num-envs must be >= 1", file=sys.stderr)
-        return 2
-    if args.output:
-        check_output_path(args.output, "--output")  # before the evaluation, not after it
-    if args.task:
-        resolve_arena(args.task)  # a misspelt task fails in one line here, not in an env worker
-    if args.source == "random":
-        if not (args.task or args.arena or args.atari):
-            print("sipp-pomdp evaluate: error: 'random' needs --task, --arena or --atari", file=sys.stderr)
-            return 2
-        if args.atari:
-            try:
-                policy, config = _random_atari_policy(args.atari), {"env": {"kind": "atari", "name": args.atari}}
-            except ValueError as exc:
-                print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
-                return 2
-        else:
-            policy, config = RandomPolicy(), {"env": {"kind": "arena", "name": args.task or ""}}
-    else:
-        try:
-            policy, config = load_policy(args.source, device=args.device)
-        except (FileNotFoundError, ValueError) as exc:
-            print(f"sipp-pomdp evaluate: error: {exc}", file=sys.stderr)
-            return 2
-    env_config = dict(config["env"])
-    if args.atari and args.source != "random":
-        if env_config["kind"] != "atari":
-            print("sipp-pomdp evaluate: error: --atari only for agents trained on Atari", file=sys.stderr)
-            return 2
-        if game_name(env_config["name"]) != game_name(args.atari):
-            print(f"sipp-pomdp evaluate: error: the agent was trained on {env_config['name']}, not {args.atari} "
-                  f"(its action set belongs to its game)", file=sys.stderr)
-            return 2
-    if args.task or args.arena:
-        if env_config["kind"] != "arena":
-            print("sipp-pomdp evaluate: error: --task/--arena only for agents trained on arenas", file=sys.stderr)
-            return 2
-    if args.arena:
-        files = arena_files(args.arena)
-        if not files:
-            print(f"sipp-pomdp evaluate: error: no arena files in {' '.join(args.arena)}", file=sys.stderr)
-            return 2
-        if len(files) > 1 or Path(args.arena[0]).is_dir():
-            return _run_competition(policy, env_config, files, args)
-        env_config["name"] = str(files[0].resolve())
-    elif args.task:
-        env_config["name"] = args.task
-    result = evaluate(policy, env_config, args.episodes or 100, args.num_envs, args.deterministic, progress=True)
-    print(format_result(result, args.source))
-    if args.output:
-        atomic_write(Path(args.output), json.dumps(result, indent=2) + "\n")
-    return 0
-
-
-def _random_atari_policy(game: str) -> RandomPolicy:
+def random_atari_policy(game: str) -> RandomPolicy:
     """Uniform actions over ``game``'s minimal action set (what the agents choose from)."""
     env = make_atari_env(game)
     try:
@@ -133,28 +50,30 @@ def _random_atari_policy(game: str) -> RandomPolicy:
         env.close()
 
 
-def _run_competition(policy, env_config: dict, files, args) -> int:
-    """Every arena of every file, scored against its pass mark: the competition's pass rate."""
-    per_arena = args.episodes or 1
+def run_competition(policy, env_config: dict, files, episodes: int | None = None, num_envs: int = 8,
+                    deterministic: bool = False, lenient: bool = False, output=None) -> int:
+    """Every arena of every file, scored against its pass mark: the competition's pass rate;
+    ``episodes`` per arena (default 1); the results also go to the JSON file ``output``."""
+    per_arena = episodes or 1
     # Animal-AI scoring and each arena's own time limit, whatever the agent trained with.
     env_config = {**env_config, "reward": "animalai", "max_steps": None}
     rows, failures = [], []
     for n, path in enumerate(files, 1):
         try:
             with warnings.catch_warnings():
-                warnings.simplefilter("ignore" if args.lenient else "error")
-                arenas = load_arena_config(path, lenient=args.lenient).arenas
+                warnings.simplefilter("ignore" if lenient else "error")
+                arenas = load_arena_config(path, lenient=lenient).arenas
         except (ArenaFileError, UserWarning) as exc:
             failures.append((path, str(exc)))
             print(f"[{n}/{len(files)}] {path}: FAIL {exc}")
             continue
         for arena in arenas:
             config = {**env_config, "name": str(Path(path).resolve()), "arena_index": arena.index,
-                      "lenient": args.lenient}
+                      "lenient": lenient}
             with warnings.catch_warnings():  # the skipped types were reported above, or refused
                 warnings.simplefilter("ignore")
-                result = evaluate(policy, config, per_arena, min(args.num_envs, per_arena),
-                                  args.deterministic)["summary"]
+                result = evaluate(policy, config, per_arena, min(num_envs, per_arena),
+                                  deterministic)["summary"]
             passed = result.get("pass_by_arena", {}).get(str(arena.index), {"passed": 0, "episodes": per_arena})
             rows.append({"file": str(path), "arena": arena.index, "pass_mark": arena.pass_mark,
                          "mean_score": result["mean_return"], "passed": passed["passed"], "episodes": per_arena})
@@ -164,8 +83,8 @@ def _run_competition(policy, env_config: dict, files, args) -> int:
     passed_total = sum(r["passed"] for r in rows)
     print(f"\npass rate: {passed_total}/{played} = {passed_total / max(played, 1):.3f} over {len(rows)} arenas in "
           f"{len(files) - len(failures)} files; {len(failures)} files failed to load")
-    if args.output:
-        atomic_write(Path(args.output), json.dumps({"arenas": rows, "failures": [
+    if output:
+        atomic_write(Path(output), json.dumps({"arenas": rows, "failures": [
             {"file": str(f), "error": e} for f, e in failures], "pass_rate": passed_total / max(played, 1)},
             indent=2) + "\n")
     return 1 if failures else 0

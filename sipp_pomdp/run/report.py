@@ -41,7 +41,6 @@ Every output file is written to a temporary name and renamed into place.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import sys
@@ -734,43 +733,3 @@ def make_atari_report(run_dirs: list[str | Path], out: str | Path, smooth_window
         atomic_write(out / name, text)
         written.append(out / name)
     return written
-
-
-# --------------------------------------------------------------------------- command line
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("runs", nargs="+", metavar="RUN_DIR",
-                        help="run directories, or folders holding run directories")
-    parser.add_argument("--out", default="report", help="output directory (default: report/)")
-    parser.add_argument("--atari", action="store_true",
-                        help="RND vs RND+SIPP table per game beside the paper's quoted scores")
-    parser.add_argument("--smooth", type=int, default=1, metavar="N",
-                        help="trailing moving average over N logged points, curves only (default 1: none)")
-    parser.add_argument("--grid-points", type=int, default=200,
-                        help="points of the common live-step grid per task (default 200)")
-    parser.add_argument("--final-fraction", type=float, default=0.1,
-                        help="final performance = mean over each run's last fraction of live steps (default 0.1)")
-
-
-def run(args: argparse.Namespace) -> int:
-    if args.smooth < 1:
-        print("report: --smooth must be >= 1", file=sys.stderr)
-        return 2
-    if args.grid_points < 2:
-        print("report: --grid-points must be >= 2", file=sys.stderr)
-        return 2
-    if not 0 < args.final_fraction <= 1:
-        print("report: --final-fraction must be in (0, 1]", file=sys.stderr)
-        return 2
-    make = make_atari_report if args.atari else make_report
-    try:
-        written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
-    except ReportError as exc:
-        print(f"report: {exc}", file=sys.stderr)
-        return 2
-    table = Path(args.out) / ("atari.md" if args.atari else "final.md")
-    print(table.read_text(), end="")
-    for path in written:
-        print(f"wrote {path}")
-    return 0

@@ -20,6 +20,8 @@ from sipp_pomdp.atari import protocol_record
 from sipp_pomdp.files import atomic_write, writable_folder_problem
 from sipp_pomdp.run.envs import make_env
 
+DEFAULT_AGENT = "sipp_replay"  # the preset of a new run that names none
+
 BASE_COLUMNS = [
     "live_steps", "replayed_steps", "iteration", "episodes", "new_episodes", "success_rate", "episode_return",
     "episode_length", "sps", "replay_fraction", "buffer_size", "buffer_min_return", "lr", "loss", "policy_loss",

@@ -21,9 +21,6 @@ unless its learning rate anneals over the old one.
 
 from __future__ import annotations
 
-import argparse
-import os
-import signal
 import sys
 import time
 from pathlib import Path
@@ -32,7 +29,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from sipp_pomdp.agent.config import ConfigError, config_diff, override_key, resolve_config, with_precision
+from sipp_pomdp.agent.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.agent.networks import Policy
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
@@ -41,60 +38,11 @@ from sipp_pomdp.envs import resolve_arena
 from sipp_pomdp.run import rundir
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
-from sipp_pomdp.run.rundir import RunDirError, read_run_config
+from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError, read_run_config
 
 
-DEFAULT_AGENT = "sipp_replay"
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    env = parser.add_mutually_exclusive_group()
-    env.add_argument("--task", help="one of the five SIPP tasks, e.g. goal, goal_tunnel")
-    env.add_argument("--arena", metavar="FILE", help="an Animal-AI arena YAML file")
-    env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
-    parser.add_argument("--agent", help=f"preset name in agents/ or a preset file (default {DEFAULT_AGENT})")
-    parser.add_argument("--seed", type=int, help="run seed (default 0)")
-    parser.add_argument("--steps", type=int, help="live env steps to train for (default: the preset's total_steps); "
-                             "with --resume, a new budget for the run")
-    parser.add_argument("--num-envs", type=int, help="env slots (default: the preset's num_envs)")
-    parser.add_argument("--device", default="cpu", help="torch device, e.g. cpu or cuda (default cpu)")
-    parser.add_argument("--run-dir", help="where to write the run (default runs/TASK-AGENT-seedN)")
-    parser.add_argument("--resume", metavar="RUN_DIR", help="continue the run in RUN_DIR from its last checkpoint")
-    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="override any config field, e.g. --set ppo.lr=3e-4 (repeatable)")
-    parser.add_argument("--env-workers", type=int, metavar="N",
-                        help="processes stepping the envs; 0 = in the training process "
-                             "(default: one per CPU core, at most --num-envs)")
-    parser.add_argument("--video-every", type=int, default=0, metavar="N",
-                        help="record an episode video into RUN/videos every N live steps (0 = never)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-
-
-def run(args: argparse.Namespace) -> int:
-    # SIGTERM (a scheduler's stop) unwinds like Ctrl-C: env workers and logs are closed;
-    # the run resumes from its last checkpoint, as after any kill
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
-
-    try:
-        _check_device(args.device)
-        if args.env_workers is not None and args.env_workers < 0:
-            raise RunDirError(f"--env-workers {args.env_workers}: expected 0 (step the envs in this process) or more")
-        if args.video_every < 0:
-            raise RunDirError(f"--video-every {args.video_every}: expected 0 (never) or more live steps")
-        config, run_dir, resume = _config_from_args(args)
-        rundir.check_writable(run_dir)
-        workers = args.env_workers
-        if workers is None:
-            workers = min(config["num_envs"], os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else 0
-        train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
-              video_every=args.video_every, env_workers=workers)
-    except (ConfigError, RunDirError) as exc:
-        print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
-        return 2
-    return 0
-
-
-def _check_device(device: str) -> None:
+def check_device(device: str) -> None:
+    """Fail in one line on a device torch does not know or this machine lacks."""
     try:
         torch.device(device)
     except (RuntimeError, ValueError):
@@ -103,51 +51,41 @@ def _check_device(device: str) -> None:
         raise RunDirError(f"--device {device}: CUDA is not available here")
 
 
-def _env_from_args(args) -> tuple[str, str] | None:
-    if args.task:
-        return "arena", args.task
-    if args.arena:
-        path = Path(args.arena)
-        if not path.is_file():
-            raise RunDirError(f"arena file {args.arena} does not exist")
-        return "arena", str(path.resolve())
-    if args.atari:
-        return "atari", args.atari
-    return None
-
-
-def _config_from_args(args) -> tuple[dict, Path, bool]:
-    env = _env_from_args(args)
-    if args.resume:
-        run_dir = Path(args.resume)
+def resolve_run(env: tuple[str, str] | None, agent: str | None = None, seed: int | None = None,
+                steps: int | None = None, num_envs: int | None = None, overrides: list[str] | None = None,
+                device: str = "cpu", run_dir=None, resume=None) -> tuple[dict, Path, bool]:
+    """The config, run directory and resume flag of a train command. ``env`` is (kind, name) or
+    None; every other None means "not given". With ``resume`` (a run directory) the given values
+    must match the stored config (a new ``steps`` is a new budget); otherwise a new run."""
+    if resume:
+        run_dir = Path(resume)
         stored = read_run_config(run_dir)
-        given = [env, args.agent, args.seed, args.num_envs, args.set or None]
+        given = [env, agent, seed, num_envs, overrides or None]
         if any(g is not None for g in given):
             kind, name = env or (stored["env"]["kind"], stored["env"]["name"])
-            asked = resolve_config(args.agent or stored["agent"]["name"], kind, name,
-                                   stored["seed"] if args.seed is None else args.seed,
-                                   stored["total_steps"], args.num_envs or stored["num_envs"], args.set)
-            diff = config_diff(with_precision(stored, args.device)[0], with_precision(asked, args.device)[0])
+            asked = resolve_config(agent or stored["agent"]["name"], kind, name,
+                                   stored["seed"] if seed is None else seed,
+                                   stored["total_steps"], num_envs or stored["num_envs"], overrides)
+            diff = config_diff(with_precision(stored, device)[0], with_precision(asked, device)[0])
             if diff:
                 raise RunDirError(f"{run_dir} was trained with a different config, refusing to resume:\n  "
                                   + "\n  ".join(diff) + "\nstart a new run directory for a new config")
-        if args.steps is not None and args.steps != stored["total_steps"]:
-            return rundir.new_budget(stored, args.steps, run_dir), run_dir, True
+        if steps is not None and steps != stored["total_steps"]:
+            return rundir.new_budget(stored, steps, run_dir), run_dir, True
         return stored, run_dir, True
     if env is None:
         raise RunDirError("say what to train on: --task NAME, --arena FILE or --atari GAME (or --resume RUN_DIR)")
-    _check_env_name(*env)
-    agent = args.agent or DEFAULT_AGENT
-    seed = 0 if args.seed is None else args.seed
-    config = resolve_config(agent, env[0], env[1], seed, args.steps, args.num_envs, args.set)
-    if args.run_dir:
-        run_dir = Path(args.run_dir)
+    check_env_name(*env)
+    seed = 0 if seed is None else seed
+    config = resolve_config(agent or DEFAULT_AGENT, env[0], env[1], seed, steps, num_envs, overrides)
+    if run_dir:
+        run_dir = Path(run_dir)
     else:
         run_dir = Path("runs") / f"{override_key(*env)}-{config['agent']['name']}-seed{seed}"
     return config, run_dir, False
 
 
-def _check_env_name(kind: str, name: str) -> None:
+def check_env_name(kind: str, name: str) -> None:
     """Fail on a misspelt task or game before anything is written."""
     try:
         if kind == "arena":

@@ -7,7 +7,14 @@ import sys
 import time
 import warnings
 
-from sipp_pomdp.arena.files import arena_files, resolve_arena  # noqa: F401 - arena_files is also evaluate.py's
+import imageio.v3 as iio
+import numpy as np
+
+from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
+from sipp_pomdp.arena.env import ArenaEnv
+from sipp_pomdp.arena.files import arena_files, resolve_arena
+from sipp_pomdp.arena.world import MAX_RENDER_SIZE
+from sipp_pomdp.files import UsageError, check_output_path
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,16 +39,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     run.add_argument("--lenient", action="store_true")
 
 
-def _check(args) -> int:
-    from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
-
-    files = arena_files(args.paths)
+def check(paths: list[str], lenient: bool = False) -> int:
+    """Validate arena files; print a table; 1 if any failed (or none was found)."""
+    files = arena_files(paths)
     rows, failures, total_arenas, total_items, types = [], [], 0, 0, set()
     for f in files:
         try:
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
-                config = load_arena_config(f, lenient=args.lenient)
+                config = load_arena_config(f, lenient=lenient)
         except ArenaFileError as exc:
             failures.append((f, str(exc)))
             rows.append((str(f), "-", "-", "FAIL"))
@@ -67,26 +73,20 @@ def _check(args) -> int:
     return 1 if failures or not files else 0
 
 
-def _show(args) -> int:
-    import imageio.v3 as iio
-    import numpy as np
-
-    from sipp_pomdp.arena.config import load_arena_config
-    from sipp_pomdp.arena.env import ArenaEnv
-    from sipp_pomdp.cli import UsageError, check_output_path
-    from sipp_pomdp.arena.world import MAX_RENDER_SIZE
-
-    if not 8 <= args.size <= MAX_RENDER_SIZE:
-        raise UsageError(f"--size {args.size}: expected 8 to {MAX_RENDER_SIZE} pixels")
-    out = check_output_path(args.out, "--out")
-    config = load_arena_config(resolve_arena(args.path), lenient=args.lenient)
-    if args.arena_index is not None and not 0 <= args.arena_index < len(config.arenas):
-        raise UsageError(f"--arena-index {args.arena_index}: {config.path} has {len(config.arenas)} arenas "
+def show(path: str, out: str, seed: int = 0, arena_index: int | None = None, size: int = 384,
+         quality: str = "high", lenient: bool = False) -> int:
+    """Write a PNG of the overhead and first-person views of one arena."""
+    if not 8 <= size <= MAX_RENDER_SIZE:
+        raise UsageError(f"--size {size}: expected 8 to {MAX_RENDER_SIZE} pixels")
+    out = check_output_path(out, "--out")
+    config = load_arena_config(resolve_arena(path), lenient=lenient)
+    if arena_index is not None and not 0 <= arena_index < len(config.arenas):
+        raise UsageError(f"--arena-index {arena_index}: {config.path} has {len(config.arenas)} arenas "
                          f"(0 to {len(config.arenas) - 1})")
-    env = ArenaEnv(config, quality=args.quality, arena_index=args.arena_index)
+    env = ArenaEnv(config, quality=quality, arena_index=arena_index)
     try:
-        _, info = env.reset(seed=args.seed)
-        image = np.concatenate([env.render_overhead(args.size), env.render_first_person(args.size)], axis=1)
+        _, info = env.reset(seed=seed)
+        image = np.concatenate([env.render_overhead(size), env.render_first_person(size)], axis=1)
     finally:
         env.close()
     iio.imwrite(out, image)
@@ -94,25 +94,21 @@ def _show(args) -> int:
     return 0
 
 
-def _run(args) -> int:
-    import numpy as np
-
-    from sipp_pomdp.arena.config import load_arena_config
-    from sipp_pomdp.arena.env import ArenaEnv
-
-    files = arena_files(args.paths)
+def smoke_run(paths: list[str], steps: int = 50, seed: int = 0, lenient: bool = False) -> int:
+    """Build every arena of the files and take random-action steps in it; 1 if any failed."""
+    files = arena_files(paths)
     passed, failures = 0, []
     start = time.perf_counter()
     for f in files:
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                config = load_arena_config(f, lenient=args.lenient)
+                config = load_arena_config(f, lenient=lenient)
             env = ArenaEnv(config)
-            rng = np.random.default_rng(args.seed)
+            rng = np.random.default_rng(seed)
             for index in range(len(config.arenas)):
-                obs, _ = env.reset(seed=args.seed, options={"arena_index": index})
-                for _ in range(args.steps):
+                obs, _ = env.reset(seed=seed, options={"arena_index": index})
+                for _ in range(steps):
                     obs, _, terminated, truncated, _ = env.step(int(rng.integers(9)))
                     if terminated or truncated:
                         obs, _ = env.reset(options={"arena_index": index})
@@ -120,7 +116,7 @@ def _run(args) -> int:
                     raise RuntimeError(f"observation has shape {obs.shape}")
             env.close()
             passed += 1
-            print(f"ok   {f} ({len(config.arenas)} arenas x {args.steps} steps)")
+            print(f"ok   {f} ({len(config.arenas)} arenas x {steps} steps)")
         except Exception as exc:  # noqa: BLE001 - every failure is reported with its reason
             failures.append((f, f"{type(exc).__name__}: {exc}"))
             print(f"FAIL {f}: {type(exc).__name__}: {exc}")
@@ -128,5 +124,9 @@ def _run(args) -> int:
     return 1 if failures or not files else 0
 
 
-def run(args) -> int:
-    return {"check": _check, "show": _show, "run": _run}[args.arena_command](args)
+def run(args: argparse.Namespace) -> int:
+    if args.arena_command == "check":
+        return check(args.paths, args.lenient)
+    if args.arena_command == "show":
+        return show(args.path, args.out, args.seed, args.arena_index, args.size, args.quality, args.lenient)
+    return smoke_run(args.paths, args.steps, args.seed, args.lenient)

@@ -1,0 +1,215 @@
+"""`sipp-pomdp bench KIND`: the arguments of the throughput benchmarks -> sipp_pomdp.bench.
+
+Figures are ratios against a baseline measured in the same run, because the machines are
+shared and noisy.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from sipp_pomdp.bench import env as bench_env
+from sipp_pomdp.bench import peers
+from sipp_pomdp.bench.peers import OURS, PEERS
+
+
+def _env_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--tasks", nargs="*", default=None, help="tasks (default: every task)")
+    parser.add_argument("--steps", type=int, default=1000, help="agent steps per measurement round")
+    parser.add_argument("--rounds", type=int, default=3, help="alternating env/raw rounds (best is kept)")
+    parser.add_argument("--processes", type=int, nargs="*", default=[2],
+                        help="independent processes stepping at the same time (none: skip)")
+    parser.add_argument("--seconds", type=float, default=8.0, help="wall-clock window of a --processes measurement")
+    parser.add_argument("--vector", type=int, nargs="*", default=[2, 4, 8], help="vector env sizes")
+    parser.add_argument("--vector-steps", type=int, default=300, help="vector steps per measurement")
+    parser.add_argument("--memory-steps", type=int, default=0, help="also track RSS over this many steps")
+    parser.add_argument("--csv", default=None, help="write the results here as CSV")
+
+
+def _train_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--task", default="goal", help="arena task (default goal)")
+    parser.add_argument("--num-envs", type=int, default=8, help="envs (default 8)")
+    parser.add_argument("--n-steps", type=int, default=128, help="steps per env per rollout (default 128)")
+    parser.add_argument("--iterations", type=int, default=3, help="timed iterations per variant (default 3)")
+    parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
+    parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
+    parser.add_argument("--device", default="cpu", help="torch device of both learners, e.g. cuda (default cpu)")
+    parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
+                        help="our learner's train.precision (default auto, as train); SB3 runs fp32")
+    parser.add_argument("--variants", nargs="*",
+                        default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
+                        help="which to run (default all)")
+    parser.add_argument("--json", metavar="FILE", help="also write the results here")
+
+
+class Ours:
+    """This package's PPO, one iteration at a time."""
+
+    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
+                 replay_prob: float | None, env_workers: int, precision: str, device: str):
+        import torch
+
+        from sipp_pomdp.agent.config import resolve_config, with_precision
+        from sipp_pomdp.run.envs import make_env_fns, training_seeds
+        from sipp_pomdp.agent.ppo import PPO
+
+        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
+        preset = "ppo"
+        if replay_prob is not None:
+            preset = "sipp_replay"
+            sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
+        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
+        config, _ = with_precision(config, device)
+        torch.manual_seed(0)
+        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
+                       env_workers=env_workers, precision=config["train"]["precision"])
+        self.ppo.start(training_seeds(0, num_envs))
+
+    def iteration(self) -> tuple[float, float, float]:
+        """-> (seconds, of which collecting, replay fraction)."""
+        start = time.perf_counter()
+        stats = self.ppo.collect()
+        collected = time.perf_counter()
+        self.ppo.compute_advantages()
+        self.ppo.update()
+        return time.perf_counter() - start, collected - start, stats["replay_fraction"]
+
+    def close(self) -> None:
+        self.ppo.close()
+
+
+class SB3:
+    """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
+
+    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool, device: str):
+        import torch
+        from stable_baselines3 import PPO as SB3PPO
+        from stable_baselines3.common.callbacks import BaseCallback
+        from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
+
+        from sipp_pomdp.agent.config import resolve_config
+        from sipp_pomdp.envs import make_env
+
+        cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
+        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "decision_period", "max_steps", "reward", "quality")
+                      if k in cfg["env"]}
+        ppo_cfg = cfg["agent"]["ppo"]
+        fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
+        self.venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns),
+                                  n_stack=4)
+        self.batch = n_steps * num_envs
+        minibatch = -(-self.batch // ppo_cfg["minibatches"])  # the same 7 minibatches per epoch
+
+        class Clock(BaseCallback):
+            def _on_rollout_end(self) -> None:
+                self.collected = time.perf_counter()
+
+            def _on_step(self) -> bool:
+                return True
+
+        self.clock = Clock()
+        torch.manual_seed(0)
+        self.model = SB3PPO("CnnPolicy", self.venv, n_steps=n_steps, batch_size=minibatch,
+                            n_epochs=ppo_cfg["epochs"], learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"],
+                            gae_lambda=ppo_cfg["gae_lambda"], clip_range=ppo_cfg["clip"],
+                            clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
+                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device=device,
+                            seed=0, verbose=0)
+        self.first = True
+
+    def iteration(self) -> tuple[float, float, float]:
+        start = time.perf_counter()
+        self.model.learn(total_timesteps=self.batch, callback=self.clock, reset_num_timesteps=self.first)
+        self.first = False
+        return time.perf_counter() - start, self.clock.collected - start, 0.0
+
+    def close(self) -> None:
+        self.venv.close()
+
+
+def _atari_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--game", default="Gravitar", help="ALE game (default: Gravitar)")
+    parser.add_argument("--agent", default="atari_rnd", help="agent preset to train (default: atari_rnd)")
+    parser.add_argument("--envs", type=int, nargs="+", default=[8, 32], metavar="N",
+                        help="numbers of envs to measure (default: 8 32)")
+    parser.add_argument("--env-seconds", type=float, default=5.0,
+                        help="seconds to step each raw env configuration (default: 5)")
+    parser.add_argument("--iterations", type=int, default=3,
+                        help="timed training iterations (rollout + update) per configuration (default: 3)")
+    parser.add_argument("--n-steps", type=int, default=None,
+                        help="override the preset's ppo.n_steps (rollout length per env)")
+    parser.add_argument("--threads", type=int, default=0,
+                        help="torch threads for the update; 0 = the trainer's default (the free cores)")
+    parser.add_argument("--precisions", nargs="+", choices=("auto", "fp32", "bf16"), default=["fp32", "auto"],
+                        help="train.precision of each training measurement (default: fp32 auto)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, default=None,
+                        help="also write the results as CSV (.csv) or JSON (.json)")
+
+
+def _peers_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--systems", nargs="+", default=["all"],
+                        help=f"what to measure: our tasks ({', '.join(OURS)}), peers ({', '.join(PEERS)}), "
+                             "or the groups ours, peers, all (default: all)")
+    parser.add_argument("--steps", type=int, default=1000,
+                        help="agent steps per measurement (a vector env's total over its copies)")
+    parser.add_argument("--rounds", type=int, default=3, help="alternating rounds over all systems (best is kept)")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[84, 64], help="frame sizes (square)")
+    parser.add_argument("--vector", type=int, nargs="*", default=[2, 4],
+                        help="AsyncVectorEnv sizes besides one process (none: one process only)")
+    parser.add_argument("--frame-stack", type=int, default=1,
+                        help="stack this many frames in every system's vector env (default 1: plain frames)")
+    parser.add_argument("--lp-num-threads", default=None,
+                        help="set LP_NUM_THREADS for every system (default: ours sets 0, peers keep yours)")
+    parser.add_argument("--timeout", type=float, default=900, help="seconds one measurement may take")
+    parser.add_argument("--csv", default=None, help="write the table here as CSV")
+
+
+# --------------------------------------------------------------------- systems
+
+
+def _run_env(args: argparse.Namespace) -> int:
+    return bench_env.run(args.tasks, args.steps, args.rounds, args.processes, args.seconds, args.vector,
+                         args.vector_steps, args.memory_steps, args.csv)
+
+
+def _run_train(args: argparse.Namespace) -> int:
+    from sipp_pomdp.bench import train  # here, not at the top: it imports torch, which --help should not wait for
+
+    return train.run(args.task, args.num_envs, args.n_steps, args.iterations, args.max_steps, args.threads,
+                     args.env_workers, args.device, args.precision, args.variants, args.json)
+
+
+def _run_atari(args: argparse.Namespace) -> int:
+    from sipp_pomdp.bench import atari  # here, not at the top: it imports torch, which --help should not wait for
+
+    return atari.run(args.game, args.agent, args.envs, args.env_seconds, args.iterations, args.n_steps,
+                     args.threads, args.precisions, args.seed, args.out)
+
+
+def _run_peers(args: argparse.Namespace) -> int:
+    return peers.run(args.systems, args.steps, args.rounds, args.sizes, args.vector, args.frame_stack,
+                     args.lp_num_threads, args.timeout, args.csv)
+
+
+# name -> (arguments, run, one-line help)
+BENCHMARKS = {
+    "env": (_env_arguments, _run_env, "arena env steps/s beside the raw MuJoCo limit; vector envs"),
+    "train": (_train_arguments, _run_train, "PPO training steps/s beside Stable-Baselines3; REPLAY overhead"),
+    "atari": (_atari_arguments, _run_atari, "RND training steps/s on Gravitar beside the raw vector env"),
+    "peers": (_peers_arguments, _run_peers, "steps/s beside Memory Maze and Miniworld"),
+}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    sub = parser.add_subparsers(dest="bench", metavar="KIND", required=True)
+    for name, (arguments, run_kind, help_text) in BENCHMARKS.items():
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        p.set_defaults(_bench_run=run_kind)
+        arguments(p)
+
+
+def run(args: argparse.Namespace) -> int:
+    return int(args._bench_run(args) or 0)
