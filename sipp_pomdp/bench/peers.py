@@ -63,6 +63,9 @@ MINIWORLD_IDS = {"miniworld_maze": "MiniWorld-Maze-v0", "miniworld_fourrooms": "
 ALIASES = {"ours": OURS, "peers": tuple(PEERS), "all": OURS + tuple(PEERS)}
 
 
+# --------------------------------------------------------------------- systems
+
+
 def resolve_systems(names: list[str]) -> list[str]:
     """Expand groups, keep order, drop repeats; a clear error for an unknown name."""
     out: list[str] = []

@@ -44,91 +44,6 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
 
-class Ours:
-    """This package's PPO, one iteration at a time."""
-
-    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
-                 replay_prob: float | None, env_workers: int, precision: str, device: str):
-        import torch
-
-        from sipp_pomdp.agent.config import resolve_config, with_precision
-        from sipp_pomdp.run.envs import make_env_fns, training_seeds
-        from sipp_pomdp.agent.ppo import PPO
-
-        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
-        preset = "ppo"
-        if replay_prob is not None:
-            preset = "sipp_replay"
-            sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
-        config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
-        config, _ = with_precision(config, device)
-        torch.manual_seed(0)
-        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
-                       env_workers=env_workers, precision=config["train"]["precision"])
-        self.ppo.start(training_seeds(0, num_envs))
-
-    def iteration(self) -> tuple[float, float, float]:
-        """-> (seconds, of which collecting, replay fraction)."""
-        start = time.perf_counter()
-        stats = self.ppo.collect()
-        collected = time.perf_counter()
-        self.ppo.compute_advantages()
-        self.ppo.update()
-        return time.perf_counter() - start, collected - start, stats["replay_fraction"]
-
-    def close(self) -> None:
-        self.ppo.close()
-
-
-class SB3:
-    """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
-
-    def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool, device: str):
-        import torch
-        from stable_baselines3 import PPO as SB3PPO
-        from stable_baselines3.common.callbacks import BaseCallback
-        from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
-
-        from sipp_pomdp.agent.config import resolve_config
-        from sipp_pomdp.envs import make_env
-
-        cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
-        env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "decision_period", "max_steps", "reward", "quality")
-                      if k in cfg["env"]}
-        ppo_cfg = cfg["agent"]["ppo"]
-        fns = [functools.partial(make_env, task, **env_kwargs)] * num_envs
-        self.venv = VecFrameStack(SubprocVecEnv(fns, start_method="forkserver") if subproc else DummyVecEnv(fns),
-                                  n_stack=4)
-        self.batch = n_steps * num_envs
-        minibatch = -(-self.batch // ppo_cfg["minibatches"])  # the same 7 minibatches per epoch
-
-        class Clock(BaseCallback):
-            def _on_rollout_end(self) -> None:
-                self.collected = time.perf_counter()
-
-            def _on_step(self) -> bool:
-                return True
-
-        self.clock = Clock()
-        torch.manual_seed(0)
-        self.model = SB3PPO("CnnPolicy", self.venv, n_steps=n_steps, batch_size=minibatch,
-                            n_epochs=ppo_cfg["epochs"], learning_rate=ppo_cfg["lr"], gamma=ppo_cfg["gamma"],
-                            gae_lambda=ppo_cfg["gae_lambda"], clip_range=ppo_cfg["clip"],
-                            clip_range_vf=ppo_cfg["value_clip"], ent_coef=ppo_cfg["ent_coef"],
-                            vf_coef=ppo_cfg["vf_coef"], max_grad_norm=ppo_cfg["max_grad_norm"], device=device,
-                            seed=0, verbose=0)
-        self.first = True
-
-    def iteration(self) -> tuple[float, float, float]:
-        start = time.perf_counter()
-        self.model.learn(total_timesteps=self.batch, callback=self.clock, reset_num_timesteps=self.first)
-        self.first = False
-        return time.perf_counter() - start, self.clock.collected - start, 0.0
-
-    def close(self) -> None:
-        self.venv.close()
-
-
 def _atari_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--game", default="Gravitar", help="ALE game (default: Gravitar)")
     parser.add_argument("--agent", default="atari_rnd", help="agent preset to train (default: atari_rnd)")
@@ -165,9 +80,6 @@ def _peers_arguments(parser: argparse.ArgumentParser) -> None:
                         help="set LP_NUM_THREADS for every system (default: ours sets 0, peers keep yours)")
     parser.add_argument("--timeout", type=float, default=900, help="seconds one measurement may take")
     parser.add_argument("--csv", default=None, help="write the table here as CSV")
-
-
-# --------------------------------------------------------------------- systems
 
 
 def _run_env(args: argparse.Namespace) -> int:
