@@ -25,7 +25,6 @@ import json
 import os
 import sys
 import time
-from pathlib import Path
 
 
 def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
