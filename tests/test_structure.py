@@ -69,3 +69,13 @@ def test_task_ids_are_the_task_files_and_todays_ids():
         "goal_on_wall": "SippPOMDP/GoalOnWall-v0",
     }
     assert list(TASK_IDS) == list(packaged_arenas())  # the top-level files only, not examples/
+
+
+def test_every_subpackage_ships_in_the_wheel():
+    """A new sipp_pomdp/<folder>/ that pyproject's packages list misses works in a checkout and breaks a wheel."""
+    import tomllib
+
+    listed = set(tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    folders = {"sipp_pomdp." + ".".join(p.parent.relative_to(PACKAGE).parts)
+               for p in PACKAGE.rglob("__init__.py") if p.parent != PACKAGE}
+    assert folders <= listed, f"not in pyproject's packages: {sorted(folders - listed)}"
