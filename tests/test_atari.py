@@ -185,11 +185,12 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
     from sipp_pomdp import atari
     from sipp_pomdp.agent import load_policy
     from sipp_pomdp.agent.config import resolve_config
+    from sipp_pomdp.run import envs as run_envs
     from sipp_pomdp.run.train import train
 
     full_length_env = atari.make_atari_env
     # 50-step episodes, so that many finish in a short run (and score: random Asterix always does)
-    monkeypatch.setattr(atari, "make_atari_env",
+    monkeypatch.setattr(run_envs, "make_atari_env",  # where the run layer's env factory looks it up
                         functools.partial(atari.make_atari_env, protocol=AtariProtocol(max_frames_per_episode=200)))
     config = resolve_config("atari_rnd_sipp", "atari", "Asterix", seed=0, total_steps=256, num_envs=2,
                             sets=["ppo.n_steps=32", "rnd.init_steps=8", "train.checkpoint_every=128",

@@ -8,6 +8,7 @@ from collections import Counter
 import pytest
 
 from sipp_pomdp.bench import peers
+from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.cli import bench as bench_cli
 
 
@@ -81,7 +82,7 @@ def test_table_rows_are_best_of_rounds_with_ratios_in_the_same_group(tmp_path):
     assert goal_line.split() == ["goal", "400", "350", "420", "0.95", "5.00", "0.50"]
 
     path = tmp_path / "peers.csv"
-    peers.write_csv(rows, str(path))
+    write_rows(rows, path)
     with open(path, newline="") as f:
         back = list(csv.DictReader(f))
     assert [r["system"] for r in back] == [r["system"] for r in rows]

@@ -20,11 +20,11 @@ The machine is shared, so compare figures from one run only.
 
 from __future__ import annotations
 
-import csv
-import json
 import os
 import sys
 import time
+
+from sipp_pomdp.bench.results import write_rows
 
 
 def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
@@ -138,13 +138,6 @@ def run(game="Gravitar", agent="atari_rnd", envs=(8, 32), env_seconds=5.0, itera
             print(f"       training in {precision}: {train:7.1f}/s ({used_threads} update threads)   "
                   f"training / vector env = {train / vector:.3f}", flush=True)
     if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        if out.suffix == ".json":
-            out.write_text(json.dumps(rows, indent=2) + "\n")
-        else:
-            with open(out, "w", newline="") as f:
-                writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-                writer.writeheader()
-                writer.writerows(rows)
+        write_rows(rows, out)
         print(f"wrote {out}")
     return 0

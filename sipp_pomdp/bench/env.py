@@ -22,9 +22,10 @@ memory over N steps.
 
 from __future__ import annotations
 
-import csv
 import os
 import time
+
+from sipp_pomdp.bench.results import write_rows
 
 
 def env_rate(env, actions) -> float:
@@ -243,9 +244,6 @@ def run(tasks=None, steps=1000, rounds=3, processes=(2,), seconds=8.0, vector=(2
         env.close()
 
     if csv_path:
-        with open(csv_path, "w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
+        write_rows(rows, csv_path)
         print(f"wrote {csv_path}")
     return 0

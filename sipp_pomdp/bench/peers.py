@@ -22,8 +22,6 @@ skipped with the install line. Peers run with the environment you give them;
 
 from __future__ import annotations
 
-import csv
-import io
 import importlib.util
 import json
 import os
@@ -37,6 +35,7 @@ from functools import partial
 import gymnasium  # already loaded: importing sipp_pomdp registers the ids
 import numpy as np
 
+from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.registration import TASK_IDS
 
@@ -339,15 +338,6 @@ def format_table(rows: list[dict]) -> str:
     return "\n".join(lines[1:])
 
 
-def write_csv(rows: list[dict], path: str) -> None:
-    """The rows as CSV, never half-written."""
-    text = io.StringIO()
-    writer = csv.DictWriter(text, fieldnames=list(rows[0]))
-    writer.writeheader()
-    writer.writerows(rows)
-    atomic_write(path, text.getvalue())
-
-
 # ------------------------------------------------------------------------- run
 
 def check_options(steps: int, rounds: int, sizes, vector, frame_stack: int) -> None:
@@ -419,7 +409,7 @@ def run(systems=("all",), steps=1000, rounds=3, sizes=(84, 64), vector=(2, 4), f
           "and process count; /raw = ours over the raw MuJoCo loop; x 1 proc = over one process\n")
     print(format_table(rows))
     if csv_path and rows:
-        write_csv(rows, csv_path)
+        write_rows(rows, csv_path)
         print(f"\nwrote {csv_path}")
     for system, why in failed.items():
         print(f"\n{label(system)} failed: {why}", file=sys.stderr)
