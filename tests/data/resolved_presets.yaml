@@ -1,0 +1,1571 @@
+# Resolved configs of every shipped preset, written by the code before issue 16's typed config;
+# tests/test_config.py checks that resolve_config still gives exactly these.
+atari_rnd arena goal:
+  env:
+    kind: arena
+    name: goal
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd_sipp arena goal:
+  env:
+    kind: arena
+    name: goal
+  agent:
+    name: atari_rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: true
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd_sipp arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+  agent:
+    name: atari_rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: true
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd_sipp arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+  agent:
+    name: atari_rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: true
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd_sipp atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: atari_rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: true
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+atari_rnd_sipp atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: atari_rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 1.0
+    replay:
+      enabled: true
+      buffer_size: 1
+      prob: 0.1
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 500000000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+ppo arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd_sipp arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd_sipp arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd_sipp arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd_sipp atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+rnd_sipp atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_steps=50 train.precision=fp32:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 50
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0003
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.9
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 3
+  total_steps: 1000
+  num_envs: 2
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: fp32
+rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.value_clip=null env.max_steps=null:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: null
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: null
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: segment
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 0.5
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+  seed: 1
+  total_steps: 2000000
+  num_envs: 4
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.draw=episode:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 2.0
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: episode
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 2
+  total_steps: 5000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
