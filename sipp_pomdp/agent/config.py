@@ -1,31 +1,257 @@
 """Agent presets (``agents/*.yaml``) -> one fully resolved run config.
 
-A preset is data: every hyperparameter once, with a comment. Resolution, in
-order: the preset, its ``overrides`` for this task/game/arena, the command
-line's --seed/--steps/--num-envs, then each ``--set a.b=value``. The result
-is what ``RUN/config.yaml`` holds:
+Every hyperparameter's default lives here, once, with its comment: the
+frozen dataclasses below, in the manner of CleanRL's ``Args``. A preset
+states only what differs, over its ``base:`` preset or else these defaults,
+in the manner of rl-baselines3-zoo. Resolution, in order: the defaults, the
+preset's ``base:`` chain (the furthest base first), the preset, the chain's
+``overrides`` for this task/game/arena, the command line's
+--seed/--steps/--num-envs, then each ``--set a.b=value``. The result is what
+``RUN/config.yaml`` holds, every field spelt out, so a run never depends on
+the defaults of a later version:
 
-    env:   {kind: arena|atari, name: <task, game or arena path>, ...env settings}
-    agent: {name: <preset stem>, ppo: {...}, replay: {...}, rnd: {...}}
-    seed, total_steps, num_envs, train: {...}
+    env:   {kind: arena|atari, name: <task, game or arena path>, ...EnvConfig}
+    agent: {name: <preset stem>, ppo: PPOConfig, replay: ReplayConfig, rnd: RNDConfig}
+    seed, total_steps, num_envs, train: TrainConfig
+
+The learner reads its sections typed: ``PPOConfig.from_dict(config["agent"]["ppo"])``.
 """
 
 from __future__ import annotations
 
 import copy
+import dataclasses
+import typing
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import yaml
 
 from sipp_pomdp.data import data_dir
 
 AGENT_SECTIONS = ("ppo", "replay", "rnd")
-PRESET_KEYS = ("total_steps", "num_envs", "env", "ppo", "replay", "rnd", "train", "overrides")
+PRESET_KEYS = ("base", "total_steps", "num_envs", "env", "ppo", "replay", "rnd", "train", "overrides")
 ENV_KINDS = ("arena", "atari")
 
 
 class ConfigError(ValueError):
     """A preset, override or --set that cannot be used; the message says why."""
+
+
+# --------------------------------------------------------------------------- the defaults
+
+
+class _Section:
+    """``from_dict`` for the config sections below."""
+
+    #: fields a run directory written before the field existed lacks, and the value that run used
+    LEGACY: ClassVar[dict] = {}
+
+    @classmethod
+    def from_dict(cls, values: dict, where: str | None = None):
+        """The section from a resolved config's dict (a run's config.yaml), its types checked."""
+        where = where or cls.__name__
+        hints = typing.get_type_hints(cls)
+        names = [f.name for f in dataclasses.fields(cls)]
+        missing = [n for n in names if n not in values and n not in cls.LEGACY]
+        unknown = [k for k in values if k not in names]
+        if missing or unknown:
+            raise ConfigError(f"{where}: missing keys {missing}, unknown keys {unknown}; expected {names}")
+        values = {**cls.LEGACY, **values}
+        examples = {f.name: f.default for f in dataclasses.fields(cls)}
+        return cls(**{n: _checked(examples[n], values[n], f"{where}.{n}", hints[n]) for n in names})
+
+
+@dataclass(frozen=True)
+class EnvConfig(_Section):
+    """Arena env settings (an Atari game uses the fixed Machado et al. protocol instead)."""
+
+    decision_period: int = 3
+    """physics frames (0.02 s) per Animal-AI step (Animal-AI's default)"""
+    frame_skip: int = 2
+    """Animal-AI steps per agent step (paper): 6 frames = 0.12 s"""
+    max_steps: int | None = 1000
+    """agent steps before an episode is cut (paper); null = the arena's own limit"""
+    reward: str = "binary"
+    """binary: 1 for reaching the goal, else 0 (paper); animalai: Animal-AI's own rewards"""
+    quality: str = "fast"
+    """renderer settings: fast for training, high for figures"""
+    frame_stack: int = 4
+    """frames per observation (paper)"""
+
+
+@dataclass(frozen=True)
+class PPOConfig(_Section):
+    """PPO from pixels; "paper" marks the SIPP paper's values for the Animal-AI tasks
+    ("Match or Replay", Chaudhary, Behera, Mondal; listed in ARENAS.md)."""
+
+    n_steps: int = 128
+    """steps per slot per rollout; batch = n_steps x num_envs (ours: CleanRL's Atari value)"""
+    gamma: float = 0.99
+    """discount of extrinsic rewards (paper)"""
+    gae_lambda: float = 0.95
+    """GAE's bias-variance trade-off (paper)"""
+    lr: float = 1.0e-4
+    """Adam learning rate (paper)"""
+    anneal_lr: bool = False
+    """decay the learning rate linearly to 0 over total_steps (ours: off, as in the paper)"""
+    adam_eps: float = 1.0e-5
+    """Adam's epsilon (CleanRL)"""
+    epochs: int = 4
+    """passes over each rollout (paper)"""
+    minibatches: int = 7
+    """minibatches per pass (paper)"""
+    clip: float = 0.15
+    """policy probability-ratio clip (paper)"""
+    value_clip: float | None = 0.15
+    """how far the extrinsic value may move from its collection-time estimate; null = no clip (paper);
+    the intrinsic value loss is never clipped (CleanRL)"""
+    vf_coef: float = 0.1
+    """weight of the value losses, extrinsic and (with RND) intrinsic (paper)"""
+    ent_coef: float = 0.02
+    """weight of the entropy bonus (paper)"""
+    max_grad_norm: float = 0.5
+    """clip the global gradient norm (ours: the baselines/CleanRL value)"""
+    norm_adv: bool = True
+    """normalise advantages per minibatch (CleanRL)"""
+    reward_clip: float | None = None
+    """clip extrinsic rewards to [-c, c] for learning only (logged scores stay raw); null = raw (binary tasks)"""
+
+
+@dataclass(frozen=True)
+class ReplayConfig(_Section):
+    """SIPP's REPLAY strategy (DESIGN.md; sipp_pomdp.agent.replay)."""
+
+    LEGACY: ClassVar[dict] = {"draw": "episode"}  # runs from before replay.draw used the episode draw
+
+    enabled: bool = False
+    """keep the best episodes and replay them; off = plain PPO, no imitation buffer"""
+    buffer_size: int = 10
+    """L: episodes kept, the highest returns so far (paper)"""
+    prob: float = 0.3
+    """epsilon: chance that a slot replays, per rollout segment (or per episode: draw) (paper)"""
+    draw: str = "segment"
+    """segment: a slot replays its whole n_steps segment, so about prob of the data is replayed (Algorithm 2,
+    ours with vector envs); episode: draw at each episode boundary (ablation)"""
+    threshold: float = 0.0
+    """an episode must have a return above this to be stored (paper)"""
+    logp: str = "current"
+    """log-probabilities of replayed actions: current (network, SIPP) or zero (PPO+D's p=1)"""
+
+
+@dataclass(frozen=True)
+class RNDConfig(_Section):
+    """Random Network Distillation (Burda et al. 2018; sipp_pomdp.agent.rnd)."""
+
+    enabled: bool = False
+    """an intrinsic reward from the predictor's error on the last frame; off = none"""
+    gamma_int: float = 0.99
+    """discount of the non-episodic intrinsic return (Burda et al.)"""
+    ext_coef: float = 2.0
+    """weight of extrinsic advantages (Burda et al.)"""
+    int_coef: float = 1.0
+    """weight of intrinsic advantages (Burda et al.)"""
+    update_proportion: float = 0.25
+    """fraction of each minibatch that trains the predictor: 32 / num_envs, at most 1 (Burda et al., 32 envs)"""
+    init_steps: int = 6400
+    """random-action steps per slot to initialise the obs statistics (CleanRL: 50 x 128)"""
+    feature_dim: int = 512
+    """size of the target's and predictor's output (Burda et al.)"""
+
+
+@dataclass(frozen=True)
+class TrainConfig(_Section):
+    """How the training loop runs: logging, checkpoints, threads, precision."""
+
+    LEGACY: ClassVar[dict] = {"precision": "fp32"}  # runs from before train.precision trained in fp32
+
+    log_every: int = 1
+    """iterations (rollout + update) per metrics.csv row"""
+    checkpoint_every: int = 100000
+    """live steps between checkpoints (a killed run resumes from the last one)"""
+    torch_threads: int = 0
+    """torch threads for the update; 0 = the cores this process may use (pin with taskset)"""
+    precision: str = "auto"
+    """fp32 | bf16 | auto: bf16 autocast of the CNN trunks where the CPU has AMX-BF16/AVX512-BF16, or on CUDA"""
+
+
+@dataclass(frozen=True)
+class Preset:
+    """What a preset resolves to: these defaults, where neither it nor its bases say otherwise."""
+
+    total_steps: int = 2000000
+    """live env steps to train for: the budget and every curve's x-axis (paper: 1-2M)"""
+    num_envs: int = 8
+    """env slots collected side by side (ours: one per ~50 steps/s of CPU rendering)"""
+    env: EnvConfig | None = field(default_factory=EnvConfig)
+    """arena env settings; null (the Atari presets) = none: an Atari game's protocol is fixed
+    (sipp_pomdp.atari.AtariProtocol), and an arena then takes the env's own defaults"""
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    """PPO's hyperparameters"""
+    replay: ReplayConfig = field(default_factory=ReplayConfig)
+    """SIPP's REPLAY"""
+    rnd: RNDConfig = field(default_factory=RNDConfig)
+    """Random Network Distillation"""
+    train: TrainConfig = field(default_factory=TrainConfig)
+    """the training loop's settings"""
+
+
+SECTIONS = {"env": EnvConfig, "ppo": PPOConfig, "replay": ReplayConfig, "rnd": RNDConfig, "train": TrainConfig}
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    """A resolved config's ``agent`` section, typed: what PPO reads."""
+
+    ppo: PPOConfig
+    replay: ReplayConfig
+    rnd: RNDConfig
+    name: str = ""
+
+    @classmethod
+    def from_dict(cls, agent: dict) -> AgentConfig:
+        return cls(**{s: SECTIONS[s].from_dict(agent[s], s) for s in AGENT_SECTIONS}, name=agent.get("name", ""))
+
+
+def defaults() -> dict:
+    """Every field of a preset at its default, as the nested dict a preset file spells."""
+    return dataclasses.asdict(Preset())
+
+
+def _type_of(path: list[str]):
+    """The declared type of the field at ``path``, in a preset ('ppo.lr') or a resolved config ('agent.ppo.lr')."""
+    *sections, key = [p for p in path if p != "agent"]
+    owner = SECTIONS[sections[-1]] if sections else Preset
+    hints = {**typing.get_type_hints(owner), **({} if sections else {"seed": int})}
+    return hints[key]
+
+
+def _type_name(kind) -> str:
+    names = [t.__name__ if t is not type(None) else "null" for t in (typing.get_args(kind) or (kind,))]
+    return " or ".join(names)
+
+
+def _checked(example, new, where: str, kind):
+    """``new`` if it is a value of the declared type ``kind`` (an int is fine for a float)."""
+    allowed = typing.get_args(kind) or (kind,)
+    if new is None and type(None) in allowed:
+        return None
+    if bool in allowed:
+        ok = isinstance(new, bool)
+    elif float in allowed:
+        ok = isinstance(new, (int, float)) and not isinstance(new, bool)
+        new = float(new) if ok else new
+    elif int in allowed:
+        ok = isinstance(new, int) and not isinstance(new, bool)
+    else:
+        ok = isinstance(new, str)
+    if not ok:
+        raise ConfigError(f"{where}: expected a value like {example!r} ({_type_name(kind)}), got {new!r}")
+    return new
+
+
+# --------------------------------------------------------------------------- presets
 
 
 def presets_dir() -> Path:
@@ -49,47 +275,82 @@ def find_preset(name_or_path: str) -> Path:
     return path
 
 
-def load_preset(name_or_path: str) -> tuple[str, dict]:
-    """-> (preset name = file stem, its contents), checked for its top-level keys."""
-    path = find_preset(name_or_path)
+def _read_preset(path: Path) -> dict:
     with open(path) as f:
         preset = yaml.safe_load(f)
+    if preset is None:
+        preset = {}
     if not isinstance(preset, dict):
         raise ConfigError(f"{path}: an agent preset must be a mapping of {', '.join(PRESET_KEYS)}")
-    missing = [k for k in PRESET_KEYS if k not in preset and k != "overrides"]
     unknown = [k for k in preset if k not in PRESET_KEYS]
-    if missing or unknown:
-        raise ConfigError(f"{path}: missing keys {missing}, unknown keys {unknown}; expected {list(PRESET_KEYS)}")
+    if unknown:
+        raise ConfigError(f"{path}: unknown keys {unknown}; expected {list(PRESET_KEYS)}")
+    return preset
+
+
+def _chain(path: Path) -> list[tuple[Path, dict]]:
+    """The preset at ``path`` and its ``base:`` presets, the furthest base first.
+
+    A base is a shipped preset's name or a preset file (relative to the file naming it)."""
+    chain: list[tuple[Path, dict]] = []
+    while True:
+        if any(path.resolve() == seen.resolve() for seen, _ in chain):
+            names = " -> ".join(p.stem for p, _ in chain) + f" -> {path.stem}"
+            raise ConfigError(f"{chain[-1][0]}: base: {path.stem} makes a cycle ({names})")
+        preset = _read_preset(path)
+        chain.append((path, preset))
+        base = preset.get("base")
+        if base is None:
+            return chain[::-1]
+        if not isinstance(base, str):
+            raise ConfigError(f"{path}: base: expected the name or file of a preset, got {base!r}")
+        relative = base.endswith((".yaml", ".yml")) and not Path(base).is_absolute()
+        try:
+            path = find_preset(str(path.parent / base) if relative else base)
+        except ConfigError as exc:
+            raise ConfigError(f"{path}: base: {exc}") from None
+
+
+def load_preset(name_or_path: str) -> tuple[str, dict]:
+    """-> (preset name = file stem, the preset over its bases and the defaults: every field, and
+    ``overrides`` merged through the chain)."""
+    path = find_preset(name_or_path)
+    preset, overrides = defaults(), {}
+    for file, data in _chain(path):
+        data = copy.deepcopy(data)
+        data.pop("base", None)
+        for key, change in (data.pop("overrides", None) or {}).items():
+            _deep_update(overrides.setdefault(key, {}), change)
+        _merge(preset, data, str(file), [])
+    preset["overrides"] = overrides
     return path.stem, preset
 
 
-def _merge(base: dict, changes: dict, where: str) -> None:
+def _deep_update(base: dict, changes: dict) -> None:
+    """Merge an override over the same key's override of a base preset (checked when applied)."""
+    for key, value in changes.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            _deep_update(base[key], value)
+        else:
+            base[key] = value
+
+
+def _merge(base: dict, changes: dict, where: str, path: list[str]) -> None:
     """Deep-merge ``changes`` into ``base``; every key must already exist in base."""
+    if not isinstance(changes, dict):
+        raise ConfigError(f"{where}: expected a mapping, got {changes!r}")
     for key, value in changes.items():
         if key not in base:
             raise ConfigError(f"{where}: unknown key {key!r}; known: {', '.join(map(str, base))}")
-        if isinstance(base[key], dict):
-            if not isinstance(value, dict):
-                raise ConfigError(f"{where}.{key}: expected a mapping, got {value!r}")
-            _merge(base[key], value, f"{where}.{key}")
+        if not path and key in SECTIONS:
+            if value is None and type(None) in typing.get_args(_type_of([key])):
+                base[key] = None  # a section a preset does without (env of the Atari presets)
+                continue
+            if base[key] is None:
+                base[key] = dataclasses.asdict(SECTIONS[key]())
+            _merge(base[key], value, f"{where}.{key}", path + [key])
         else:
-            base[key] = _checked(base[key], value, f"{where}.{key}")
-
-
-def _checked(old, new, where: str):
-    """``new`` if it has the type of ``old`` (an int is fine for a float; anything replaces null)."""
-    if old is None or new is None:
-        return new
-    if isinstance(old, bool) or isinstance(new, bool):
-        if isinstance(old, bool) and isinstance(new, bool):
-            return new
-    elif isinstance(old, float) and isinstance(new, (int, float)):
-        return float(new)
-    elif isinstance(old, int) and isinstance(new, int):
-        return new
-    elif isinstance(old, str) and isinstance(new, str):
-        return new
-    raise ConfigError(f"{where}: expected a value like {old!r} ({type(old).__name__}), got {new!r}")
+            base[key] = _checked(base[key], value, f"{where}.{key}", _type_of(path + [key]))
 
 
 def parse_set(item: str) -> tuple[list[str], object]:
@@ -128,7 +389,7 @@ def apply_set(config: dict, item: str) -> None:
                           f"{', '.join(map(str, node))}")
     if isinstance(node[path[-1]], dict):
         raise ConfigError(f"--set {item!r}: {'.'.join(path)} is a section; set one of its fields")
-    node[path[-1]] = _checked(node[path[-1]], value, "--set " + ".".join(path))
+    node[path[-1]] = _checked(node[path[-1]], value, "--set " + ".".join(path), _type_of(path))
 
 
 def override_key(env_kind: str, env_name: str) -> str:
@@ -141,13 +402,12 @@ def resolve_config(agent: str, env_kind: str, env_name: str, seed: int, total_st
     if env_kind not in ENV_KINDS:
         raise ConfigError(f"env kind must be one of {ENV_KINDS}, got {env_kind!r}")
     name, preset = load_preset(agent)
-    preset = copy.deepcopy(preset)
-    overrides = preset.pop("overrides", None) or {}
+    overrides = preset.pop("overrides")
     key = override_key(env_kind, env_name)
     if key in overrides:
-        _merge(preset, overrides[key], f"{name}.overrides.{key}")
+        _merge(preset, overrides[key], f"{name}.overrides.{key}", [])
     env = {"kind": env_kind, "name": env_name}
-    if env_kind == "arena":
+    if env_kind == "arena" and preset["env"] is not None:
         env.update(preset["env"])
     config = {
         "env": env,

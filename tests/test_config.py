@@ -1,0 +1,124 @@
+"""The typed config: one default per hyperparameter, presets that state only what differs, and
+resolved configs identical to those of the code before (tests/data/resolved_presets.yaml)."""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import inspect
+from pathlib import Path
+
+import pytest
+import yaml
+
+from sipp_pomdp.agent import config as agent_config
+from sipp_pomdp.agent.config import (AgentConfig, ConfigError, PPOConfig, ReplayConfig, TrainConfig,
+                                     available_presets, dump, load_preset, presets_dir, resolve_config,
+                                     with_precision)
+
+DATA = Path(__file__).parent / "data"
+
+
+def _pinned() -> dict:
+    return yaml.safe_load((DATA / "resolved_presets.yaml").read_text())
+
+
+def _resolve(key: str) -> dict:
+    """A pinned config's key ('preset kind name [seed=.. steps=.. num_envs=.. set...]') -> resolve_config."""
+    preset, kind, name, *rest = key.split(" ")
+    if not rest:
+        return resolve_config(preset, kind, name, 0)
+    options = dict(item.split("=", 1) for item in rest[:3])
+    number = lambda v: None if v == "None" else int(v)  # noqa: E731
+    return resolve_config(preset, kind, name, int(options["seed"]), number(options["steps"]),
+                          number(options["num_envs"]), rest[3:])
+
+
+def test_every_preset_resolves_as_before():
+    pinned = _pinned()
+    assert {key.split(" ")[0] for key in pinned} == set(available_presets())
+    for key, config in pinned.items():
+        resolved = _resolve(key)
+        assert resolved == config, key
+        assert dump(resolved) == dump(config), f"{key}: same values, but types or key order differ"
+
+
+def test_presets_state_only_what_differs():
+    """No field is stated by a preset with the value it would have anyway."""
+    for name in available_presets():
+        preset = yaml.safe_load((presets_dir() / f"{name}.yaml").read_text()) or {}
+        base = preset.get("base")
+        inherited = load_preset(base)[1] if base else agent_config.defaults()
+        for section, values in preset.items():
+            if section in agent_config.SECTIONS and isinstance(values, dict):
+                for key, value in values.items():
+                    assert inherited[section][key] != value, f"{name}.yaml restates {section}.{key}: {value!r}"
+            elif section in ("total_steps", "num_envs"):
+                assert inherited[section] != values, f"{name}.yaml restates {section}"
+    assert yaml.safe_load((presets_dir() / "sipp_replay.yaml").read_text()) == {
+        "base": "ppo", "replay": {"enabled": True}}
+
+
+def test_every_default_has_a_comment():
+    """Each field of the config dataclasses is followed by its docstring (where defaults live)."""
+    tree = ast.parse(inspect.getsource(agent_config))
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef) and node.name in {c.__name__ for c in agent_config.SECTIONS.values()} | {"Preset"}:
+            body = node.body
+            for i, item in enumerate(body):
+                if isinstance(item, ast.AnnAssign) and "ClassVar" not in ast.unparse(item.annotation):
+                    following = body[i + 1] if i + 1 < len(body) else None
+                    assert (isinstance(following, ast.Expr) and isinstance(following.value, ast.Constant)
+                            and isinstance(following.value.value, str)), f"{node.name}.{item.target.id}: no docstring"
+
+
+def test_base_chains_cycles_and_unknown_bases(tmp_path):
+    (tmp_path / "a.yaml").write_text("base: b.yaml\nppo: {lr: 3.0e-4}\n")
+    (tmp_path / "b.yaml").write_text("base: a.yaml\n")
+    with pytest.raises(ConfigError, match=r"b\.yaml: base: a makes a cycle"):
+        load_preset(str(tmp_path / "a.yaml"))
+    (tmp_path / "c.yaml").write_text("base: nonesuch\n")
+    with pytest.raises(ConfigError, match=r"c\.yaml: base: no agent preset named 'nonesuch'"):
+        load_preset(str(tmp_path / "c.yaml"))
+    # a user file over a shipped preset, chained: its overrides merge with the shipped ones
+    (tmp_path / "mine.yaml").write_text("base: rnd_sipp\nreplay: {prob: 0.5}\n"
+                                        "overrides: {goal: {num_envs: 2}, goal_tunnel: {total_steps: 5}}\n")
+    name, preset = load_preset(str(tmp_path / "mine.yaml"))
+    assert name == "mine" and preset["replay"] == {**load_preset("rnd_sipp")[1]["replay"], "prob": 0.5}
+    assert preset["overrides"] == {"goal": {"total_steps": 1000000, "num_envs": 2}, "goal_tunnel": {"total_steps": 5}}
+    config = resolve_config(str(tmp_path / "mine.yaml"), "arena", "goal", 0)
+    assert (config["total_steps"], config["num_envs"], config["agent"]["rnd"]["enabled"]) == (1000000, 2, True)
+    (tmp_path / "bad.yaml").write_text("base: ppo\nppo: {learning_rate: 1}\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml\.ppo: unknown key 'learning_rate'"):
+        load_preset(str(tmp_path / "bad.yaml"))
+    (tmp_path / "typo.yaml").write_text("bsae: ppo\n")
+    with pytest.raises(ConfigError, match="unknown keys"):
+        load_preset(str(tmp_path / "typo.yaml"))
+
+
+def test_types_come_from_the_fields():
+    with pytest.raises(ConfigError, match=r"--set agent\.ppo\.epochs: expected a value like 4 \(int\), got 'many'"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.epochs=many"])
+    with pytest.raises(ConfigError, match="expected a value like"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.lr=null"])  # lr may not be null
+    with pytest.raises(ConfigError, match="expected a value like"):
+        resolve_config("ppo", "arena", "goal", 0, sets=["ppo.norm_adv=1"])
+    config = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.reward_clip=1", "ppo.value_clip=null"])
+    assert config["agent"]["ppo"]["reward_clip"] == 1.0 and config["agent"]["ppo"]["value_clip"] is None
+
+
+def test_typed_sections_read_resolved_and_old_configs():
+    config = resolve_config("rnd_sipp", "arena", "goal", 0)
+    agent = AgentConfig.from_dict(config["agent"])
+    assert agent.name == "rnd_sipp" and agent.ppo == PPOConfig() and agent.rnd.enabled and agent.replay.enabled
+    assert dataclasses.asdict(agent.replay) == config["agent"]["replay"]
+    # a run directory from before replay.draw and train.precision: the episode draw, fp32
+    old = {k: v for k, v in config["agent"]["replay"].items() if k != "draw"}
+    assert ReplayConfig.from_dict(old).draw == "episode"
+    train = {k: v for k, v in config["train"].items() if k != "precision"}
+    assert TrainConfig.from_dict(train).precision == "fp32"
+    assert with_precision({**config, "train": train}, "cpu")[0]["train"]["precision"] == "fp32"
+    with pytest.raises(ConfigError, match=r"ppo: missing keys \['clip'\]"):
+        PPOConfig.from_dict({k: v for k, v in config["agent"]["ppo"].items() if k != "clip"}, "ppo")
+    with pytest.raises(ConfigError, match=r"unknown keys \['nope'\]"):
+        PPOConfig.from_dict({**config["agent"]["ppo"], "nope": 1})
