@@ -27,6 +27,19 @@ def layer_init(layer: nn.Module, std: float = math.sqrt(2), bias: float = 0.0) -
     return layer
 
 
+def nature_cnn(in_channels: int, features: int, activation: type[nn.Module] = nn.ReLU) -> list[nn.Module]:
+    """The Nature CNN's layers (Mnih et al. 2015): three ``activation``-ed convolutions of
+    84x84 inputs, then one linear layer to ``features``. The actor-critic's trunk and both
+    of RND's networks; a list, so each extends it and its state_dict keys stay ``0.`` to ``7.``."""
+    return [
+        layer_init(nn.Conv2d(in_channels, 32, 8, stride=4)), activation(),
+        layer_init(nn.Conv2d(32, 64, 4, stride=2)), activation(),
+        layer_init(nn.Conv2d(64, 64, 3, stride=1)), activation(),
+        nn.Flatten(),
+        layer_init(nn.Linear(64 * 7 * 7, features)),
+    ]
+
+
 def input_channels(obs_shape: tuple[int, ...]) -> int:
     """Channels the CNN sees: (4, 84, 84, 3) -> 12, (4, 84, 84) -> 4."""
     if len(obs_shape) == 4 and obs_shape[1:] == (84, 84, 3):
@@ -51,13 +64,7 @@ class ActorCritic(nn.Module):
         self.num_actions = int(num_actions)
         self.rgb = len(self.obs_shape) == 4
         self.channels_last = channels_last
-        self.trunk = nn.Sequential(
-            layer_init(nn.Conv2d(input_channels(self.obs_shape), 32, 8, stride=4)), nn.ReLU(),
-            layer_init(nn.Conv2d(32, 64, 4, stride=2)), nn.ReLU(),
-            layer_init(nn.Conv2d(64, 64, 3, stride=1)), nn.ReLU(),
-            nn.Flatten(),
-            layer_init(nn.Linear(64 * 7 * 7, 512)), nn.ReLU(),
-        )
+        self.trunk = nn.Sequential(*nature_cnn(input_channels(self.obs_shape), 512), nn.ReLU())
         self.policy = layer_init(nn.Linear(512, self.num_actions), std=0.01)
         self.value = layer_init(nn.Linear(512, 1), std=1.0)
         self.value_int = layer_init(nn.Linear(512, 1), std=1.0) if intrinsic_value else None

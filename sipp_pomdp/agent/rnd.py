@@ -11,8 +11,8 @@ What this module gives the PPO loop:
   (B, 4, 84, 84, 3) -> (B, 3, 84, 84) or an Atari batch (B, 4, 84, 84) -> (B, 1, 84, 84).
 - ``RND``: target + predictor, and per-pixel running observation statistics
   (buffers, so they are saved in ``state_dict``). Both networks see
-  ``clip((x - mean) / std, -5, 5)``. Initialise the statistics from
-  random-action steps before training (``warm_up_obs_stats``).
+  ``clip((x - mean) / std, -5, 5)``. PPO initialises the statistics from
+  random-action steps before training (``PPO.start``).
 - ``RewardNormalizer``: divides intrinsic rewards by the running standard
   deviation of their discounted return (a non-episodic forward filter).
 
@@ -31,6 +31,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from sipp_pomdp.agent.networks import layer_init, nature_cnn
 from sipp_pomdp.agent.precision import autocast
 
 FRAME_SIZE = 84
@@ -70,26 +71,14 @@ def last_frame(obs):
     )
 
 
-def _layer_init(layer: nn.Module, std: float = math.sqrt(2)) -> nn.Module:
-    nn.init.orthogonal_(layer.weight, std)
-    nn.init.constant_(layer.bias, 0.0)
-    return layer
-
-
 def _rnd_cnn(in_channels: int, feature_dim: int, predictor: bool) -> nn.Sequential:
-    """The RND paper's CNN: three LeakyReLU convs, then one linear layer
+    """The RND paper's CNN: the Nature CNN with LeakyReLU convs, then its one linear layer
     (target) or three (predictor, which needs the extra capacity)."""
-    layers = [
-        _layer_init(nn.Conv2d(in_channels, 32, 8, stride=4)), nn.LeakyReLU(),
-        _layer_init(nn.Conv2d(32, 64, 4, stride=2)), nn.LeakyReLU(),
-        _layer_init(nn.Conv2d(64, 64, 3, stride=1)), nn.LeakyReLU(),
-        nn.Flatten(),
-        _layer_init(nn.Linear(64 * 7 * 7, feature_dim)),
-    ]
+    layers = nature_cnn(in_channels, feature_dim, nn.LeakyReLU)
     if predictor:
         layers += [
-            nn.ReLU(), _layer_init(nn.Linear(feature_dim, feature_dim)),
-            nn.ReLU(), _layer_init(nn.Linear(feature_dim, feature_dim)),
+            nn.ReLU(), layer_init(nn.Linear(feature_dim, feature_dim)),
+            nn.ReLU(), layer_init(nn.Linear(feature_dim, feature_dim)),
         ]
     return nn.Sequential(*layers)
 
@@ -172,24 +161,6 @@ class RND(nn.Module):
             target = self._features(self.target, x)
         error = (self._features(self.predictor, x) - target).pow(2).mean(dim=1)
         return error.sum() / max(x.shape[0], 1)
-
-
-@torch.no_grad()
-def warm_up_obs_stats(rnd: RND, envs, num_steps: int, rng: np.random.Generator | None = None) -> None:
-    """Initialise ``rnd``'s observation statistics from ``num_steps`` random-action
-    steps of a vector env (CleanRL: 50 rollouts' worth). The env is left mid-episode,
-    so reset it afterwards. Statistics are folded in once per ``num_envs * 128`` frames
-    or at the end, like CleanRL's batches."""
-    rng = np.random.default_rng() if rng is None else rng
-    envs.reset(seed=int(rng.integers(2**31 - 1)))
-    n = envs.single_action_space.n
-    frames = []
-    for step in range(num_steps):
-        obs, *_ = envs.step(rng.integers(0, n, size=envs.num_envs))
-        frames.append(last_frame(obs))
-        if len(frames) == 128 or step == num_steps - 1:
-            rnd.update_obs_stats(torch.from_numpy(np.concatenate(frames)))
-            frames = []
 
 
 class RewardNormalizer:
