@@ -23,6 +23,7 @@ envs did. Replayed steps are not interactions: they are counted apart from
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from typing import Callable
 
@@ -31,6 +32,7 @@ import numpy as np
 import torch
 from torch.distributions import Categorical
 
+from sipp_pomdp.agent.config import AgentConfig
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.slots import make_slots
@@ -140,14 +142,14 @@ def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
 
 class PPO:
     """The learner and its env slots. ``agent_config`` is a resolved preset's
-    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``)."""
+    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``), read into the typed
+    sections of sipp_pomdp.agent.config."""
 
     def __init__(self, env_fns: list[Callable[[], gym.Env]], agent_config: dict, seed: int,
                  device: str | torch.device = "cpu", update_threads: int | None = None, env_workers: int = 0,
                  precision: str = "fp32"):
-        self.cfg = agent_config["ppo"]
-        self.replay_cfg = agent_config["replay"]
-        self.rnd_cfg = agent_config["rnd"]
+        typed = AgentConfig.from_dict(agent_config)
+        self.cfg, self.replay_cfg, self.rnd_cfg = typed.ppo, typed.replay, typed.rnd
         self.device = torch.device(device)
         # Collection and update both use ``update_threads`` (default: the cores
         # this process may use). Torch's thread count is per process, so each
@@ -163,28 +165,28 @@ class PPO:
         if precision not in ("fp32", "bf16"):
             raise ValueError(f"precision must be 'fp32' or 'bf16' (resolve 'auto' first), got {precision!r}")
         self.precision = precision  # the trunks' autocast in collection and update alike
-        self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg["enabled"],
+        self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg.enabled,
                                  channels_last=self.device.type == "cpu", precision=precision).to(self.device)
         params = list(self.model.parameters())
         self.rnd = self.reward_normalizer = None
         rnd_frame_shape = None
-        if self.rnd_cfg["enabled"]:
+        if self.rnd_cfg.enabled:
             from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
 
             self._last_frame = last_frame
             rnd_frame_shape = tuple(last_frame(np.zeros((1,) + self.obs_shape, np.uint8)).shape[1:])
-            self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg["feature_dim"]).to(self.device)
+            self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg.feature_dim).to(self.device)
             self.rnd.precision = precision
-            self.reward_normalizer = RewardNormalizer(self.num_envs, self.rnd_cfg["gamma_int"])
+            self.reward_normalizer = RewardNormalizer(self.num_envs, self.rnd_cfg.gamma_int)
             params += list(self.rnd.predictor.parameters())
         self.params = params
         # fused Adam: one kernel over all parameters (measured here: 6 ms a step vs 32 ms unfused on CPU)
-        self.optimizer = torch.optim.Adam(params, lr=self.cfg["lr"], eps=self.cfg["adam_eps"], fused=True)
-        self.storage = RolloutStorage(self.cfg["n_steps"], self.num_envs, self.obs_shape, rnd_frame_shape)
+        self.optimizer = torch.optim.Adam(params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
+        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape)
 
         self.rng = np.random.default_rng(seed)  # replay decisions and RND's random warm-up actions
-        self.replay = (Replay(self.replay_cfg, self.num_envs, self.stack_size, self.rng)
-                       if self.replay_cfg["enabled"] else None)
+        self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng)
+                       if self.replay_cfg.enabled else None)
 
         # counters (checkpointed)
         self.live_steps = 0       # env interactions: the budget and every x-axis
@@ -214,8 +216,8 @@ class PPO:
         from a reset, exactly as without RND.
         """
         self.live_obs = self.envs.reset(seeds)
-        if self.rnd is not None and rnd_warm_up and self.rnd_cfg["init_steps"] > 0:
-            self._rnd_warm_up(self.rnd_cfg["init_steps"])
+        if self.rnd is not None and rnd_warm_up and self.rnd_cfg.init_steps > 0:
+            self._rnd_warm_up(self.rnd_cfg.init_steps)
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
@@ -260,8 +262,8 @@ class PPO:
         # before the next forward), so the forward may use every core: measured
         # here, a forward of 8 arena stacks takes 6.7 ms on 2 threads, 10.2 on 1.
         torch.set_num_threads(self.update_threads)
-        s, gamma = self.storage, self.cfg["gamma"]
-        reward_clip = self.cfg["reward_clip"]
+        s, gamma = self.storage, self.cfg.gamma
+        reward_clip = self.cfg.reward_clip
         zero_logp = self.replay is not None and self.replay.zero_logp
         finished = []  # live episodes that ended in this rollout
         live_before, replayed_before = self.live_steps, self.replayed_steps
@@ -367,12 +369,12 @@ class PPO:
     def compute_advantages(self) -> None:
         s = self.storage
         adv, s.returns = compute_gae(s.rewards, s.values, s.ends, self.next_value,
-                                     self.cfg["gamma"], self.cfg["gae_lambda"])
+                                     self.cfg.gamma, self.cfg.gae_lambda)
         if self.rnd is not None:  # intrinsic returns ignore episode ends (Burda et al.)
             adv_int, s.returns_int = compute_gae(s.rewards_int, s.values_int, torch.zeros_like(s.ends),
-                                                 self.next_value_int, self.rnd_cfg["gamma_int"],
-                                                 self.cfg["gae_lambda"])
-            adv = self.rnd_cfg["ext_coef"] * adv + self.rnd_cfg["int_coef"] * adv_int
+                                                 self.next_value_int, self.rnd_cfg.gamma_int,
+                                                 self.cfg.gae_lambda)
+            adv = self.rnd_cfg.ext_coef * adv + self.rnd_cfg.int_coef * adv_int
         s.advantages = adv
 
     # ------------------------------------------------------------------ 3. update
@@ -386,30 +388,30 @@ class PPO:
         cfg = self.cfg
         batch = self.storage.flat(self.device)
         n = batch["actions"].shape[0]
-        if cfg["minibatches"] > n:
+        if cfg.minibatches > n:
             raise ValueError(f"ppo.minibatches={cfg['minibatches']} exceeds the batch of {n} samples")
         torch.set_num_threads(self.update_threads)
         self.model.train()
         totals: dict[str, float] = {}
         updates = 0
-        for _ in range(cfg["epochs"]):
-            for idx in torch.randperm(n, device=self.device).tensor_split(cfg["minibatches"]):
+        for _ in range(cfg.epochs):
+            for idx in torch.randperm(n, device=self.device).tensor_split(cfg.minibatches):
                 logits, new_values, new_values_int = self.model(batch["obs"][idx])
                 dist = Categorical(logits=logits)
                 loss, stats = ppo_loss(
                     dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
                     dist.entropy(), new_values, batch["values"][idx], batch["returns"][idx],
-                    clip=cfg["clip"], value_clip=cfg["value_clip"], vf_coef=cfg["vf_coef"],
-                    ent_coef=cfg["ent_coef"], norm_adv=cfg["norm_adv"],
+                    clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
+                    ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
                     new_values_int=new_values_int,
                     returns_int=batch["returns_int"][idx] if self.rnd is not None else None)
                 if self.rnd is not None:
-                    rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg["update_proportion"])
+                    rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg.update_proportion)
                     loss = loss + rnd_loss
                     stats["rnd_loss"] = rnd_loss.detach()
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
-                stats["grad_norm"] = torch.nn.utils.clip_grad_norm_(self.params, cfg["max_grad_norm"])
+                stats["grad_norm"] = torch.nn.utils.clip_grad_norm_(self.params, cfg.max_grad_norm)
                 self.optimizer.step()
                 stats["loss"] = loss.detach()
                 for key, value in stats.items():
