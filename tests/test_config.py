@@ -91,6 +91,9 @@ def test_base_chains_cycles_and_unknown_bases(tmp_path):
     (tmp_path / "bad.yaml").write_text("base: ppo\nppo: {learning_rate: 1}\n")
     with pytest.raises(ConfigError, match=r"bad\.yaml\.ppo: unknown key 'learning_rate'"):
         load_preset(str(tmp_path / "bad.yaml"))
+    (tmp_path / "list.yaml").write_text("overrides: [goal]\n")
+    with pytest.raises(ConfigError, match=r"list\.yaml: overrides: expected a mapping"):
+        load_preset(str(tmp_path / "list.yaml"))
     (tmp_path / "typo.yaml").write_text("bsae: ppo\n")
     with pytest.raises(ConfigError, match="unknown keys"):
         load_preset(str(tmp_path / "typo.yaml"))

@@ -319,7 +319,11 @@ def load_preset(name_or_path: str) -> tuple[str, dict]:
     for file, data in _chain(path):
         data = copy.deepcopy(data)
         data.pop("base", None)
-        for key, change in (data.pop("overrides", None) or {}).items():
+        changes = data.pop("overrides", None) or {}
+        if not isinstance(changes, dict) or not all(isinstance(c, dict) for c in changes.values()):
+            raise ConfigError(f"{file}: overrides: expected a mapping of task, game or arena-file stem "
+                              f"to the changes for it, got {changes!r}")
+        for key, change in changes.items():
             _deep_update(overrides.setdefault(key, {}), change)
         _merge(preset, data, str(file), [])
     preset["overrides"] = overrides
