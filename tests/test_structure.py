@@ -51,6 +51,21 @@ def test_arena_imports_nothing_above_it():
     assert not upward, upward
 
 
+def test_agent_imports_neither_arena_nor_atari():
+    """agent/ is the learning half: it knows Gymnasium spaces, not the arena, the Atari env, the env
+    factories or the run layer that builds them; below it only the shared bottom modules."""
+    files = sorted((PACKAGE / "agent").glob("*.py"))
+    assert len(files) > 5
+    allowed = ["sipp_pomdp.agent", "sipp_pomdp.data", "sipp_pomdp.files"]
+    upward = {}
+    for path in files:
+        bad = sorted(m for m in _sipp_imports(path)
+                     if m != "sipp_pomdp" and not any(_inside(m, a) for a in allowed))
+        if bad:
+            upward[path.name] = bad
+    assert not upward, upward
+
+
 def test_the_walker_sees_function_local_imports():
     """The check above would pass vacuously if the walker missed imports inside functions."""
     path = PACKAGE / "envs.py"
