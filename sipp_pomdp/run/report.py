@@ -428,27 +428,28 @@ def _digits(metric: str) -> int:
     return 3 if metric == "success_rate" else 1
 
 
+def markdown_table(header: list[str], rows: list[list], notes: list[str]) -> str:
+    """A Markdown table with a line per row, then the notes, one paragraph each."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(cell) for cell in row) + " |" for row in rows]
+    for note in notes:
+        lines += ["", note]
+    return "\n".join(lines) + "\n"
+
+
 def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str:
-    lines = [
-        "| task | agent | metric | seeds | live steps per run | final mean | std | IQM [95% CI] |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
+    rows = []
     for s in summaries:
         d = _digits(s.metric)
         iqm = "–" if s.iqm is None else f"{s.iqm:.{d}f} [{s.iqm_low:.{d}f}, {s.iqm_high:.{d}f}]"
-        lines.append(
-            f"| {s.task} | {s.agent} | {s.metric} | {len(s.finals)} | "
-            f"{', '.join(format_steps(x) for x in s.last_steps)} | "
-            f"{_fmt(s.mean, d)} | {_fmt(s.std, d)} | {iqm} |"
-        )
-    lines += [
-        "",
-        f"Final = episode-weighted mean of the metric over each run's last {final_fraction:.0%} of live steps. "
-        "std = sample standard deviation across seeds (ddof=1). IQM (3+ seeds) = 25%-trimmed mean across seeds, "
-        f"with a {CONFIDENCE:.0%} stratified-bootstrap CI over seeds (rliable, {BOOTSTRAP_RESAMPLES} resamples). "
-        "Live steps count env interactions only (replayed steps excluded).",
-    ]
-    return "\n".join(lines) + "\n"
+        rows.append([s.task, s.agent, s.metric, len(s.finals), ", ".join(format_steps(x) for x in s.last_steps),
+                     _fmt(s.mean, d), _fmt(s.std, d), iqm])
+    return markdown_table(
+        ["task", "agent", "metric", "seeds", "live steps per run", "final mean", "std", "IQM [95% CI]"], rows,
+        [f"Final = episode-weighted mean of the metric over each run's last {final_fraction:.0%} of live steps. "
+         "std = sample standard deviation across seeds (ddof=1). IQM (3+ seeds) = 25%-trimmed mean across seeds, "
+         f"with a {CONFIDENCE:.0%} stratified-bootstrap CI over seeds (rliable, {BOOTSTRAP_RESAMPLES} resamples). "
+         "Live steps count env interactions only (replayed steps excluded)."])
 
 
 def improvements_markdown(found: list[Improvement]) -> str:
@@ -665,28 +666,22 @@ def atari_label(agent: str) -> str:
 
 
 def atari_table_markdown(summaries: list[Summary], final_fraction: float) -> str:
-    lines = [
-        "| game | agent | seeds | score mean | std | frames used per run | paper score (quoted) | paper frames (quoted) |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
+    rows = []
     for s in summaries:
         label = atari_label(s.agent)
         paper = PAPER_ATARI_SCORES.get(s.task, {}).get(label)
-        lines.append(
-            f"| {s.task} | {label} | {len(s.finals)} | {_fmt(s.mean, 1)} | {_fmt(s.std, 1)} | "
-            f"{', '.join(format_steps(x * ATARI_FRAME_SKIP) for x in s.last_steps)} | "
-            f"{'–' if paper is None else paper} | {'–' if paper is None else '~' + format_steps(PAPER_ATARI_FRAMES)} |"
-        )
-    lines += [
-        "",
-        "Scores: raw game score of full episodes; final = episode-weighted mean over each run's last "
-        f"{final_fraction:.0%} of live steps; std = sample standard deviation across seeds (ddof=1). "
-        f"Frames = live steps x {ATARI_FRAME_SKIP} (frame-skip).",
-        "",
-        "The paper columns are **quoted from the paper** (Chaudhary, Behera, Mondal, \"Match or Replay\", "
-        "appendix: RND vs RND+SIPP, about 2 billion frames per run); they were not measured here.",
-    ]
-    return "\n".join(lines) + "\n"
+        rows.append([s.task, label, len(s.finals), _fmt(s.mean, 1), _fmt(s.std, 1),
+                     ", ".join(format_steps(x * ATARI_FRAME_SKIP) for x in s.last_steps),
+                     "–" if paper is None else paper,
+                     "–" if paper is None else "~" + format_steps(PAPER_ATARI_FRAMES)])
+    return markdown_table(
+        ["game", "agent", "seeds", "score mean", "std", "frames used per run", "paper score (quoted)",
+         "paper frames (quoted)"], rows,
+        ["Scores: raw game score of full episodes; final = episode-weighted mean over each run's last "
+         f"{final_fraction:.0%} of live steps; std = sample standard deviation across seeds (ddof=1). "
+         f"Frames = live steps x {ATARI_FRAME_SKIP} (frame-skip).",
+         "The paper columns are **quoted from the paper** (Chaudhary, Behera, Mondal, \"Match or Replay\", "
+         "appendix: RND vs RND+SIPP, about 2 billion frames per run); they were not measured here."])
 
 
 def atari_table_csv(summaries: list[Summary], final_fraction: float) -> str:
