@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import gymnasium
 
+from sipp_pomdp.arena.env import ArenaEnv
 from sipp_pomdp.arena.files import packaged_arenas, resolve_arena  # noqa: F401 - part of this module's face
 from sipp_pomdp.registration import ARENA_ID, TASK_IDS
 
@@ -16,8 +17,6 @@ FRAME_STACK = 4
 
 
 def make_task_env(task: str, **kwargs):
-    from sipp_pomdp.arena.env import ArenaEnv
-
     return ArenaEnv(resolve_arena(task), **kwargs)
 
 

@@ -68,8 +68,8 @@ def test_agent_imports_neither_arena_nor_atari():
 
 def test_the_walker_sees_function_local_imports():
     """The check above would pass vacuously if the walker missed imports inside functions."""
-    path = PACKAGE / "envs.py"
-    assert "sipp_pomdp.arena.env" in _imported_modules(path)  # make_task_env's local import
+    path = PACKAGE / "arena" / "config.py"
+    assert "sipp_pomdp.arena.layout" in _imported_modules(path)  # load_arena_config's local import
 
 
 def test_task_ids_are_the_task_files_and_todays_ids():

@@ -16,6 +16,7 @@ def load_policy(path_or_run_dir, device: str = "cpu"):
     ``policy.act(obs_batch_uint8, deterministic=False) -> np.ndarray`` takes
     observations as the vector env gives them, (N, 4, 84, 84, 3) or (N, 4, 84, 84).
     """
+    # here: networks imports torch, and cheap commands (--help) import this package
     from sipp_pomdp.agent import checkpoint
     from sipp_pomdp.agent.networks import ActorCritic, Policy
 

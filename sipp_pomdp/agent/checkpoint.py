@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import io
 import os
+import pickle
+import warnings
 from pathlib import Path
 
 from sipp_pomdp.files import WriteError, atomic_write
@@ -30,7 +32,7 @@ def save(obj: dict, path: Path, keep_previous: Path | None = None) -> None:
     """Write ``obj`` to ``path`` atomically; with ``keep_previous``, the file it replaces
     becomes that one (so the last two are kept). On any error (a full disk, a read-only
     folder) no partial file is left and CheckpointError says how much space was needed."""
-    import torch
+    import torch  # here: --help imports this module (through run.rundir) and must not load torch
 
     buffer = io.BytesIO()
     torch.save(obj, buffer)
@@ -42,10 +44,7 @@ def save(obj: dict, path: Path, keep_previous: Path | None = None) -> None:
 
 def load(path: Path, map_location="cpu") -> dict:
     """A checkpoint's dict; CheckpointError (one line, naming the file) for anything else."""
-    import pickle
-    import warnings
-
-    import torch
+    import torch  # here: --help imports this module (through run.rundir) and must not load torch
 
     path = Path(path)
     if not path.is_file():

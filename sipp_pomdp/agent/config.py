@@ -506,7 +506,7 @@ def with_precision(config: dict, device: str) -> tuple[dict, str]:
     A run records the precision it trains in, never ``auto``: the same run
     directory then trains the same way on any machine. A config from before
     ``train.precision`` existed trained in fp32 and keeps doing so."""
-    from sipp_pomdp.agent.precision import resolve
+    from sipp_pomdp.agent.precision import resolve  # here: precision imports torch; --help imports this module
 
     precision, why = resolve(config["train"].get("precision", "fp32"), device)
     return {**config, "train": {**config["train"], "precision": precision}}, why

@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
+import torch
 
 
 @dataclass
@@ -106,8 +107,6 @@ class ImitationBuffer:
 
     def state_dict(self) -> dict:
         """Tensors and plain Python only, so checkpoints load with weights_only=True."""
-        import torch
-
         return {
             "capacity": self.capacity,
             "threshold": self.threshold,

@@ -35,6 +35,7 @@ from torch.distributions import Categorical
 from sipp_pomdp.agent.config import AgentConfig
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
+from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
 from sipp_pomdp.agent.slots import make_slots
 from sipp_pomdp.agent.storage import RolloutStorage
 
@@ -171,8 +172,6 @@ class PPO:
         self.rnd = self.reward_normalizer = None
         rnd_frame_shape = None
         if self.rnd_cfg.enabled:
-            from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
-
             self._last_frame = last_frame
             rnd_frame_shape = tuple(last_frame(np.zeros((1,) + self.obs_shape, np.uint8)).shape[1:])
             self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg.feature_dim).to(self.device)

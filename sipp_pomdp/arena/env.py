@@ -35,6 +35,7 @@ from gymnasium import spaces
 from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
 from sipp_pomdp.arena.files import resolve_arena
 from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
+from sipp_pomdp.arena.renderer import ArenaRenderer
 from sipp_pomdp.arena.world import AGENT_RADIUS, MAX_RENDER_SIZE, World, build_world, initial_yaw
 
 # Discrete(9) = [none, forward, backward] x [none, right, left], flattened row-major.
@@ -166,8 +167,6 @@ class ArenaEnv(gymnasium.Env):
     def _ensure_renderer(self) -> None:
         """The GL context and assets, made again in a process this env was unpickled into."""
         if self._renderer is None and self.world is not None:
-            from sipp_pomdp.arena.renderer import ArenaRenderer
-
             model = self.world.model
             self._renderer = ArenaRenderer(model.vis.global_.offwidth, model.vis.global_.offheight,
                                            fast_textures=self.quality == "fast")

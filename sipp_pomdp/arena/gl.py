@@ -84,7 +84,7 @@ def renderer_in_use() -> str | None:
     global _renderer
     if _renderer is None and _backend is not None:
         try:
-            from OpenGL import GL
+            from OpenGL import GL  # here: PyOpenGL binds its platform at first import, set by create_context
 
             _renderer = GL.glGetString(GL.GL_RENDERER).decode(errors="replace")
         except Exception as exc:  # noqa: BLE001 - reporting only; never fail a run over it

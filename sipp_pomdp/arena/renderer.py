@@ -35,7 +35,7 @@ def _sample_textures_nearest(mjr: mujoco.MjrContext) -> None:
     much and, being mipmapped, it does not sparkle in the distance
     (tools/profile_floor_texture.py measures it).
     """
-    from OpenGL import GL  # PyOpenGL: already loaded by MuJoCo's EGL/OSMesa contexts
+    from OpenGL import GL  # here: PyOpenGL binds its platform at first import (gl.create_context sets it)
 
     for i in range(mjr.ntexture):
         if mjr.textureType[i] == mujoco.mjtTexture.mjTEXTURE_2D:

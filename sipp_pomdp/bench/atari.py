@@ -24,15 +24,19 @@ import os
 import sys
 import time
 
+import numpy as np
+import torch
+
+from sipp_pomdp.agent.config import resolve_config
+from sipp_pomdp.agent.ppo import PPO
+from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
+from sipp_pomdp.atari import make_atari_env, make_atari_vector_env, rom_id
 from sipp_pomdp.bench.results import write_rows
+from sipp_pomdp.run.envs import make_env_fns, training_seeds
 
 
 def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
     """Random-action steps/s of ale-py's threaded vector env."""
-    import numpy as np
-
-    from sipp_pomdp.atari import make_atari_vector_env
-
     env = make_atari_vector_env(game, num_envs, seed, backend="ale")
     rng = np.random.default_rng(seed)
     env.reset()
@@ -50,10 +54,6 @@ def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> f
 
 def measure_single_envs(game: str, num_envs: int, seconds: float, seed: int) -> float:
     """Random-action steps/s of single envs stepped one after another, with autoreset."""
-    import numpy as np
-
-    from sipp_pomdp.atari import make_atari_env
-
     envs = [make_atari_env(game) for _ in range(num_envs)]
     for i, env in enumerate(envs):
         env.reset(seed=seed + i)
@@ -77,10 +77,6 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
                      precision: str = "fp32") -> tuple[float, int]:
     """Live steps/s of the agent's collect + advantages + update, after one warm-up
     iteration -> (steps/s, torch threads the update used)."""
-    from sipp_pomdp.agent.config import resolve_config
-    from sipp_pomdp.run.envs import make_env_fns, training_seeds
-    from sipp_pomdp.agent.ppo import PPO
-
     sets = [f"ppo.n_steps={n_steps}"] if n_steps else []
     config = resolve_config(agent, "atari", game, seed, num_envs=num_envs, sets=sets)
     ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed, update_threads=threads,
@@ -106,11 +102,6 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
 def run(game="Gravitar", agent="atari_rnd", envs=(8, 32), env_seconds=5.0, iterations=3, n_steps=None, threads=0,
         precisions=("fp32", "auto"), seed=0, out=None) -> int:
     """The Atari benchmark; results also to ``out`` (a Path: .csv or .json)."""
-    import torch
-
-    from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
-    from sipp_pomdp.atari import rom_id
-
     if any(n < 1 for n in envs) or iterations < 1 or env_seconds <= 0:
         print("error: --envs values and --iterations must be >= 1 and --env-seconds > 0", file=sys.stderr)
         return 2

@@ -22,10 +22,17 @@ memory over N steps.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import time
 
+import mujoco
+import numpy as np
+
+from sipp_pomdp.arena.env import MOVES, TURNS, ArenaEnv
+from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
 from sipp_pomdp.bench.results import write_rows
+from sipp_pomdp.envs import TASKS, make_env, make_vector_env, resolve_arena
 
 
 def env_rate(env, actions) -> float:
@@ -47,11 +54,6 @@ def raw_rate(env, actions, start_state) -> float:
     states give the same views, so both loops draw the same pixels: what a frame
     costs depends on what is in view (a transparent tunnel filling it costs more).
     """
-    import mujoco
-    import numpy as np
-
-    from sipp_pomdp.arena.env import MOVES, TURNS
-
     model = env.world.model
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:] = start_state
@@ -76,10 +78,6 @@ def raw_rate(env, actions, start_state) -> float:
 
 
 def _vector_rate(task: str, n: int, steps: int) -> float:
-    import numpy as np
-
-    from sipp_pomdp.envs import make_vector_env
-
     venv = make_vector_env(task, num_envs=n, vectorization="async")
     venv.reset(seed=0)
     rng = np.random.default_rng(0)
@@ -95,10 +93,6 @@ def _vector_rate(task: str, n: int, steps: int) -> float:
 
 def _process_worker(task: str, seed: int, seconds: float, barrier, results) -> None:
     """One of N processes: build, warm up, wait for the others, then step flat out for ``seconds``."""
-    import numpy as np
-
-    from sipp_pomdp.envs import make_env
-
     env = make_env(task)
     env.reset(seed=seed)
     rng = np.random.default_rng(seed)
@@ -115,8 +109,6 @@ def _process_worker(task: str, seed: int, seconds: float, barrier, results) -> N
 
 def _independent_rate(task: str, n: int, seconds: float) -> float:
     """Total agent steps/s of ``n`` processes, each with its own env, over the same window."""
-    import multiprocessing
-
     ctx = multiprocessing.get_context("forkserver")
     barrier, results = ctx.Barrier(n), ctx.Queue()
     # every process plays the same start and actions as the single one, so the
@@ -132,10 +124,6 @@ def _independent_rate(task: str, n: int, seconds: float) -> float:
 
 def _step_times(task: str, seed: int, steps: int):
     """Wall time of each step of one copy of a vector env's env (frame stack included), in this process."""
-    import numpy as np
-
-    from sipp_pomdp.envs import make_vector_env
-
     venv = make_vector_env(task, num_envs=1, vectorization="sync")
     venv.reset(seed=seed)
     rng = np.random.default_rng(seed)
@@ -153,8 +141,6 @@ def _step_times(task: str, seed: int, steps: int):
 
 def lockstep_bound(step_times) -> float:
     """Steps/s of copies stepped in lockstep with a free core each: N / E[max_i t_i] over aligned steps."""
-    import numpy as np
-
     times = np.stack(step_times)
     return times.shape[0] / float(times.max(axis=0).mean())
 
@@ -170,12 +156,6 @@ def _rss_mb() -> float:
 def run(tasks=None, steps=1000, rounds=3, processes=(2,), seconds=8.0, vector=(2, 4, 8), vector_steps=300,
         memory_steps=0, csv_path=None) -> int:
     """The env benchmark; ``tasks`` None: every task; results also to the CSV file ``csv_path``."""
-    import numpy as np
-
-    from sipp_pomdp.arena.env import ArenaEnv
-    from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
-    from sipp_pomdp.envs import TASKS, resolve_arena
-
     tasks = tasks or list(TASKS)
     rows = []
     print(f"env benchmark: 84x84, frame-skip 2, {steps} steps x {rounds} rounds, "

@@ -124,7 +124,7 @@ class MemoryMazeEnv(gymnasium.Env):
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
         if self._env is None:
-            from memory_maze import tasks
+            from memory_maze import tasks  # here: optional, and only in its own measurement process
 
             self._env = tasks.memory_maze_9x9(image_only_obs=True, camera_resolution=self.size, seed=seed)
         return self._env.reset().observation, {}
@@ -143,16 +143,16 @@ class MemoryMazeEnv(gymnasium.Env):
 def make_system_env(system: str, size: int):
     """One Gymnasium env of ``system`` with ``size`` x ``size`` RGB frames."""
     if system in OURS:
-        from sipp_pomdp.envs import make_env
+        from sipp_pomdp.envs import make_env  # here: a peer's process must not load our MuJoCo/GL stack
 
         return make_env(system, size=size)
     if system == "memory_maze_9x9":
         return MemoryMazeEnv(size)
     if system in MINIWORLD_IDS:
-        import pyglet
+        import pyglet  # here: optional, and only in its own measurement process
 
         pyglet.options["headless"] = True  # before miniworld imports pyglet.gl
-        import miniworld  # noqa: F401 - registers the MiniWorld ids
+        import miniworld  # noqa: F401 - registers the MiniWorld ids; here: optional, after pyglet's option
 
         return gymnasium.make(MINIWORLD_IDS[system], obs_width=size, obs_height=size)
     raise ValueError(f"unknown system {system!r}")
@@ -168,7 +168,7 @@ def _stacked_system_env(system: str, size: int, frame_stack: int):
 def make_system_vector_env(system: str, size: int, num_envs: int, frame_stack: int):
     """``num_envs`` copies, each in its own process; ours through ``make_vector_env`` (the same construction)."""
     if system in OURS:
-        from sipp_pomdp.envs import make_vector_env
+        from sipp_pomdp.envs import make_vector_env  # here: a peer's process must not load our MuJoCo/GL stack
 
         return make_vector_env(system, num_envs, frame_stack=frame_stack, vectorization="async", size=size)
     fns = [partial(_stacked_system_env, system, size, frame_stack) for _ in range(num_envs)]
@@ -205,7 +205,7 @@ def measure(system: str, size: int, envs: int, steps: int, frame_stack: int = 1)
         env.reset(seed=0)
         _single_rate(env, min(50, steps), rng)  # warm up: first frames, JIT'd shaders, caches
         if system in OURS:
-            from sipp_pomdp.bench.env import env_rate, raw_rate
+            from sipp_pomdp.bench.env import env_rate, raw_rate  # here: it loads MuJoCo, as above
 
             # ours: the env and the raw MuJoCo loop play the same actions from the same start
             actions = rng.integers(0, 9, size=steps)

@@ -31,6 +31,17 @@ import json
 import os
 import sys
 import time
+import warnings
+from pathlib import Path
+
+import torch
+
+from sipp_pomdp.agent.config import resolve_config, with_precision
+from sipp_pomdp.agent.ppo import PPO, auto_threads
+from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
+from sipp_pomdp.envs import make_env
+from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.envs import make_env_fns, training_seeds
 
 
 class Ours:
@@ -38,12 +49,6 @@ class Ours:
 
     def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
                  replay_prob: float | None, env_workers: int, precision: str, device: str):
-        import torch
-
-        from sipp_pomdp.agent.config import resolve_config, with_precision
-        from sipp_pomdp.run.envs import make_env_fns, training_seeds
-        from sipp_pomdp.agent.ppo import PPO
-
         sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
         preset = "ppo"
         if replay_prob is not None:
@@ -73,13 +78,10 @@ class SB3:
     """Stable-Baselines3 PPO CnnPolicy with the same settings, one iteration per learn() call."""
 
     def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, subproc: bool, device: str):
-        import torch
+        # here: Stable-Baselines3 is optional (the bench extra)
         from stable_baselines3 import PPO as SB3PPO
         from stable_baselines3.common.callbacks import BaseCallback
         from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecFrameStack
-
-        from sipp_pomdp.agent.config import resolve_config
-        from sipp_pomdp.envs import make_env
 
         cfg = resolve_config("ppo", "arena", task, 0, sets=[f"env.max_steps={max_steps}"])
         env_kwargs = {k: cfg["env"][k] for k in ("frame_skip", "decision_period", "max_steps", "reward", "quality")
@@ -122,11 +124,6 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
         precision="auto", variants=("ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"),
         json_path=None) -> int:
     """The training benchmark; results also to the JSON file ``json_path``."""
-    import torch
-
-    from sipp_pomdp.agent.ppo import auto_threads
-    from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
-
     threads = threads or auto_threads()
     if device.startswith("cuda") and not torch.cuda.is_available():
         print(f"bench train: error: --device {device}: CUDA is not available here", file=sys.stderr)
@@ -141,8 +138,6 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
           f"iteration, 4 epochs x 7 minibatches, {iterations} timed iterations each; torch {torch.__version__}, "
           f"{threads} thread(s), {workers} env worker(s) (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores); ours in {precision} "
           f"({why}; CPU bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'})", flush=True)
-    import warnings
-
     warnings.filterwarnings("ignore", message=".*mini-batch size.*")  # SB3: 1024 = 6 x 147 + 142, as ours
     runners = {}
     for variant in variants:
@@ -188,10 +183,6 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
             extra = results[variant]["seconds_per_iteration"] / results["ours"]["seconds_per_iteration"] - 1
             print(f"{variant} wall time per iteration vs ours: {100 * extra:+.1f}%")
     if json_path:
-        from pathlib import Path
-
-        from sipp_pomdp.files import atomic_write
-
         atomic_write(Path(json_path), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
                                                        "results": results}, indent=2) + "\n")
     return 0

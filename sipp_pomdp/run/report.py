@@ -42,6 +42,7 @@ Every output file is written to a temporary name and renamed into place.
 from __future__ import annotations
 
 import csv
+import io
 import math
 import sys
 import warnings
@@ -49,6 +50,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from sipp_pomdp.atari import game_name
 from sipp_pomdp.files import atomic_path, atomic_write
@@ -156,8 +158,6 @@ class RunNotReady(ReportError):
 
 def load_runs(run_dirs) -> list:
     """Every run under ``run_dirs``; runs with nothing to plot yet are skipped with a note."""
-    import sys
-
     runs = []
     for path in find_run_dirs(run_dirs):
         try:
@@ -171,8 +171,6 @@ def load_runs(run_dirs) -> list:
 
 def load_run(path: str | Path) -> Run:
     """Read one run directory's config.yaml and metrics.csv."""
-    import yaml
-
     path = Path(path)
     config_path, metrics_path = path / "config.yaml", path / "metrics.csv"
     for p in (config_path, metrics_path):
@@ -305,7 +303,7 @@ def final_value(run: Run, fraction: float) -> float:
 
 
 def interquartile_mean(x: np.ndarray) -> float:
-    from rliable import metrics
+    from rliable import metrics  # here: ~0.7 s of scipy; --help imports this module
 
     return float(metrics.aggregate_iqm(np.asarray(x, dtype=float).reshape(-1, 1)))
 
@@ -313,7 +311,7 @@ def interquartile_mean(x: np.ndarray) -> float:
 def _interval(score_dict: dict, func, seed: int) -> tuple[float, float, float]:
     """rliable's point estimate and 95% stratified-bootstrap CI of ``func`` over ``score_dict``'s
     one entry -> (point, low, high)."""
-    from rliable import library as rly
+    from rliable import library as rly  # here: ~1.4 s (arch, scipy); --help imports this module
 
     with warnings.catch_warnings():  # arch warns about degenerate resamples of tiny samples
         warnings.simplefilter("ignore")
@@ -326,7 +324,7 @@ def _interval(score_dict: dict, func, seed: int) -> tuple[float, float, float]:
 
 def iqm_confidence_interval(x: np.ndarray, seed: int = 0) -> tuple[float, float]:
     """95% stratified-bootstrap CI of the IQM over seeds (rliable)."""
-    from rliable import metrics
+    from rliable import metrics  # here: ~0.7 s of scipy; --help imports this module
 
     x = np.asarray(x, dtype=float)
     if np.all(x == x[0]):  # bootstrap of a constant is that constant
@@ -352,7 +350,7 @@ class Improvement:
 def probability_of_improvement(task: str, agent: "Summary", baseline: "Summary", label: str,
                                seed: int = 0) -> Improvement:
     """rliable's probability of improvement of ``agent`` over ``baseline`` with its 95% CI."""
-    from rliable import metrics
+    from rliable import metrics  # here: ~0.7 s of scipy; --help imports this module
 
     pair = (agent.finals.reshape(-1, 1).astype(float), baseline.finals.reshape(-1, 1).astype(float))
     point, low, high = _interval({"pair": pair}, metrics.probability_of_improvement, seed)
@@ -400,8 +398,6 @@ def _atomic_savefig(fig, path: Path) -> None:
 
 
 def _csv_text(header: list[str], rows: list[list]) -> str:
-    import io
-
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(header)
@@ -505,10 +501,10 @@ def _csv_num(x: float | None) -> str:
 
 
 def _paper_style():
-    import matplotlib
+    import matplotlib  # here: ~0.4 s with pyplot; --help imports this module
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # after use("Agg")
 
     plt.rcParams.update({
         "font.family": "serif",
@@ -533,7 +529,7 @@ def _agent_colors(agents: list[str]) -> dict[str, str]:
 
 
 def _step_formatter():
-    from matplotlib.ticker import FuncFormatter
+    from matplotlib.ticker import FuncFormatter  # here: as _paper_style
 
     return FuncFormatter(lambda x, _pos: format_steps(x) if x else "0")
 
@@ -602,7 +598,7 @@ def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path
     tasks = {t: group for t, group in tasks.items() if all(len(s.finals) >= MIN_RUNS_FOR_PROFILES for s in group)}
     if not tasks:
         return []
-    from rliable import library as rly
+    from rliable import library as rly  # here: ~1.4 s (arch, scipy); --help imports this module
 
     plt = _paper_style()
     taus = np.linspace(0.0, 1.0, 101)

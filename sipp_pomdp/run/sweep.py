@@ -17,6 +17,8 @@ resumes the others from their last checkpoint, and a changed grid is refused).
 
 from __future__ import annotations
 
+import csv
+import ctypes
 import itertools
 import os
 import shutil
@@ -30,6 +32,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
+
+from sipp_pomdp.agent.config import ConfigError, load_preset, override_key, resolve_config
+from sipp_pomdp.atari import rom_id
+from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
+from sipp_pomdp.envs import packaged_arenas
+from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
+from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
 
 GRID_KEYS = ("tasks", "arenas", "atari", "agents", "seeds", "budget", "num_envs", "set", "out")
 ENV_KEYS = ("tasks", "arenas", "atari")
@@ -81,8 +91,6 @@ _GridLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _co
 
 def sweeps_dir() -> Path:
     """The folder of shipped grids, from a wheel or an editable checkout."""
-    from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
-
     return data_dir("sweeps")
 
 
@@ -161,8 +169,6 @@ def _name_part(text: str) -> str:
 
 def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> list[Cell]:
     """Every cell of the grid file, each config resolved; a GridError names the line and field."""
-    from sipp_pomdp.agent.config import ConfigError, load_preset, override_key, resolve_config
-
     where = str(path)
 
     def fail(line: int, fieldname: str, message: str):
@@ -197,8 +203,6 @@ def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> l
     # what to train on: tasks, arena files (paths relative to the grid file) or Atari games
     envs: list[tuple[str, str, int, str]] = []  # (kind, name, line, field)
     for name, ln in names("tasks"):
-        from sipp_pomdp.envs import packaged_arenas
-
         if name not in packaged_arenas():
             fail(ln, "tasks", f"unknown task {name!r}; tasks: {', '.join(sorted(packaged_arenas()))}")
         envs.append(("arena", name, ln, "tasks"))
@@ -208,8 +212,6 @@ def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> l
             fail(ln, "arenas", f"arena file {arena} does not exist (paths are relative to the grid file)")
         envs.append(("arena", str(arena), ln, "arenas"))
     for name, ln in names("atari"):
-        from sipp_pomdp.atari import rom_id
-
         try:
             rom_id(name)
         except ValueError as exc:
@@ -354,8 +356,6 @@ def last_live_steps(run_dir: Path) -> int:
 
 def plan(cells: list[Cell]) -> dict[str, str]:
     """Each cell's state: new, resume or done; refuses (GridError) run directories that conflict."""
-    from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
-
     states, conflicts = {}, []
     for cell in cells:
         run_dir = cell.run_dir
@@ -396,8 +396,6 @@ def plan(cells: list[Cell]) -> dict[str, str]:
 
 def read_progress(run_dir: Path, metric: str) -> dict:
     """The newest numbers of a run's metrics.csv: live_steps, sps, the metric (newest non-empty)."""
-    import csv
-
     out = {"live_steps": None, "sps": None, "metric": None}
     path = run_dir / "metrics.csv"
     try:
@@ -514,8 +512,6 @@ def _child_setup(cores: list[int] | None) -> None:
     if cores is not None:
         os.sched_setaffinity(0, cores)
     try:
-        import ctypes
-
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
         pass
@@ -580,7 +576,7 @@ def visible_gpus() -> list[str]:
     listed = os.environ.get("CUDA_VISIBLE_DEVICES")
     if listed is not None:
         return [g.strip() for g in listed.split(",") if g.strip() and g.strip() != "-1"]
-    import torch
+    import torch  # here: --help and the sweep process itself never load torch otherwise
 
     return [str(i) for i in range(torch.cuda.device_count())]
 
@@ -673,7 +669,7 @@ def ray_train(cell: Cell, cpus: int, device: str, token: str) -> str:
 def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Path, address: str | None,
             cores_per_run: int, gpus_per_run: float, retries: int) -> None:
     try:
-        import ray
+        import ray  # here: Ray is optional (the ray extra)
     except ImportError:
         raise GridError("--backend ray needs Ray: pip install 'sipp-pomdp[ray]'") from None
     if not ray.is_initialized():
@@ -682,8 +678,6 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
         except (ConnectionError, ValueError, RuntimeError) as exc:
             raise GridError(f"cannot start or reach Ray{f' at {address}' if address else ''}: {exc}") from None
     token = uuid.uuid4().hex
-    from sipp_pomdp.files import atomic_write
-
     atomic_write(out / TOKEN_FILE, token + "\n")
     remote = ray.remote(num_cpus=cores_per_run, num_gpus=gpus_per_run, max_retries=retries)(ray_train)
     device = "cuda" if gpus_per_run else "cpu"
@@ -723,8 +717,6 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
 
 def write_reports(cells: list[Cell], out: Path) -> list[Path]:
     """`report` on the sweep folder: one per set variant (OUT/report, or OUT/report/VARIANT)."""
-    from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
-
     make = make_atari_report if cells[0].env_kind == "atari" else make_report
     variants = list(dict.fromkeys(c.variant for c in cells))
     written = []
