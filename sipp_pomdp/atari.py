@@ -44,8 +44,12 @@ import difflib
 import functools
 import re
 
+import ale_py
 import gymnasium as gym
 import numpy as np
+from ale_py import roms
+from ale_py.env import AtariEnv
+from gymnasium.wrappers import AtariPreprocessing, FrameStackObservation, TransformReward
 from gymnasium.wrappers.vector import RecordEpisodeStatistics
 
 
@@ -98,8 +102,6 @@ def game_name(name: str) -> str:
 def rom_id(game: str) -> str:
     """The ALE ROM id of a game: "Gravitar", "gravitar", "ALE/Gravitar-v5",
     "GravitarNoFrameskip-v4" -> "gravitar"; "MontezumaRevenge" -> "montezuma_revenge"."""
-    from ale_py import roms
-
     if not isinstance(game, str) or not game.strip():
         raise ValueError(f"Atari game must be a non-empty name such as 'Gravitar', got {game!r}")
     name = game.strip()
@@ -118,14 +120,12 @@ def rom_id(game: str) -> str:
 
 
 def _ale_version() -> str:
-    import ale_py
-
     return ale_py.__version__
 
 
 def has_native_vector_env() -> bool:
     try:
-        from ale_py.vector_env import AtariVectorEnv  # noqa: F401
+        from ale_py.vector_env import AtariVectorEnv  # noqa: F401 - here: older ale-py has no vector env
     except ImportError:
         return False
     return True
@@ -163,7 +163,7 @@ def make_atari_vector_env(
 
 
 def _make_ale_vector_env(rom: str, num_envs: int, protocol: AtariProtocol, num_threads: int):
-    from ale_py.vector_env import AtariVectorEnv as ALEVectorEnv
+    from ale_py.vector_env import AtariVectorEnv as ALEVectorEnv  # here: older ale-py has no vector env
 
     if not protocol.grayscale:
         raise ValueError("the Atari protocol here is grayscale; RGB observations are not supported")
@@ -223,9 +223,6 @@ def protocol_record(env) -> dict:
 
 def _make_single_env(rom: str, protocol: AtariProtocol):
     """One env of the Gymnasium backend (a module-level function so it pickles)."""
-    from ale_py.env import AtariEnv
-    from gymnasium.wrappers import AtariPreprocessing, FrameStackObservation, TransformReward
-
     if protocol.fire_reset or not protocol.maxpool or not protocol.grayscale:
         raise ValueError("the gymnasium backend supports fire_reset=False, maxpool=True, grayscale=True only")
     env = AtariEnv(
