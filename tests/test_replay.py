@@ -165,7 +165,8 @@ def test_collect_reports_how_well_the_policy_imitates_the_replayed_actions():
         stats = ppo.collect()
         replayed = ppo.storage.replayed
         assert stats["replayed_steps"] == int(replayed.sum()) > 0
-        logits = ppo.model(ppo.storage.obs[replayed])[0]
+        with torch.no_grad():
+            logits = ppo.model(ppo.storage.obs[replayed])[0]
         expected = torch.distributions.Categorical(logits=logits).log_prob(ppo.storage.actions[replayed])
         assert stats["replay_logp_sum"] == pytest.approx(float(expected.sum()), rel=1e-4)
         assert stats["replay_logp_sum"] < 0  # an untrained policy is near uniform over 9 actions
