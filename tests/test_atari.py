@@ -184,7 +184,7 @@ def test_short_atari_train_with_rnd_sipp_writes_a_complete_run_directory(tmp_pat
 
     from sipp_pomdp import atari
     from sipp_pomdp.agent import load_policy
-    from sipp_pomdp.agent.config import resolve_config
+    from sipp_pomdp.run.config import resolve_config
     from sipp_pomdp.run import envs as run_envs
     from sipp_pomdp.run.train import train
 

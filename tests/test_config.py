@@ -12,9 +12,10 @@ import pytest
 import yaml
 
 from sipp_pomdp.agent import config as agent_config
-from sipp_pomdp.agent.config import (AgentConfig, ConfigError, PPOConfig, ReplayConfig, TrainConfig,
-                                     available_presets, dump, load_preset, presets_dir, resolve_config,
-                                     with_precision)
+from sipp_pomdp.agent.config import AgentConfig, ConfigError, PPOConfig, ReplayConfig
+from sipp_pomdp.run import config as run_config
+from sipp_pomdp.run.config import (TrainConfig, available_presets, dump, load_preset, presets_dir, resolve_config,
+                                   with_precision)
 
 DATA = Path(__file__).parent / "data"
 
@@ -48,9 +49,9 @@ def test_presets_state_only_what_differs():
     for name in available_presets():
         preset = yaml.safe_load((presets_dir() / f"{name}.yaml").read_text()) or {}
         base = preset.get("base")
-        inherited = load_preset(base)[1] if base else agent_config.defaults()
+        inherited = load_preset(base)[1] if base else run_config.defaults()
         for section, values in preset.items():
-            if section in agent_config.SECTIONS and isinstance(values, dict):
+            if section in run_config.SECTIONS and isinstance(values, dict):
                 for key, value in values.items():
                     assert inherited[section][key] != value, f"{name}.yaml restates {section}.{key}: {value!r}"
             elif section in ("total_steps", "num_envs"):
@@ -60,16 +61,21 @@ def test_presets_state_only_what_differs():
 
 
 def test_every_default_has_a_comment():
-    """Each field of the config dataclasses is followed by its docstring (where defaults live)."""
-    tree = ast.parse(inspect.getsource(agent_config))
-    for node in tree.body:
-        if isinstance(node, ast.ClassDef) and node.name in {c.__name__ for c in agent_config.SECTIONS.values()} | {"Preset"}:
-            body = node.body
-            for i, item in enumerate(body):
-                if isinstance(item, ast.AnnAssign) and "ClassVar" not in ast.unparse(item.annotation):
-                    following = body[i + 1] if i + 1 < len(body) else None
-                    assert (isinstance(following, ast.Expr) and isinstance(following.value, ast.Constant)
-                            and isinstance(following.value.value, str)), f"{node.name}.{item.target.id}: no docstring"
+    """Each field of the config dataclasses is followed by its docstring (where defaults live): the
+    agent's sections in agent/config.py, the env's, the training loop's and the budget in run/config.py."""
+    classes = {c.__name__ for c in run_config.SECTIONS.values()} | {"Preset"}
+    seen = set()
+    for module in (agent_config, run_config):
+        for node in ast.parse(inspect.getsource(module)).body:
+            if isinstance(node, ast.ClassDef) and node.name in classes:
+                seen.add(node.name)
+                body = node.body
+                for i, item in enumerate(body):
+                    if isinstance(item, ast.AnnAssign) and "ClassVar" not in ast.unparse(item.annotation):
+                        following = body[i + 1] if i + 1 < len(body) else None
+                        assert (isinstance(following, ast.Expr) and isinstance(following.value, ast.Constant)
+                                and isinstance(following.value.value, str)), f"{node.name}.{item.target.id}: no docstring"
+    assert seen == classes
 
 
 def test_base_chains_cycles_and_unknown_bases(tmp_path):

@@ -9,9 +9,9 @@ import pytest
 import torch
 
 from sipp_pomdp.agent import checkpoint, load_policy
-from sipp_pomdp.agent.config import resolve_config
-from sipp_pomdp.run.envs import EVAL_SEED_BASE, evaluation_seeds, training_seeds
 from sipp_pomdp.agent.networks import ActorCritic
+from sipp_pomdp.run.config import resolve_config
+from sipp_pomdp.run.envs import EVAL_SEED_BASE, evaluation_seeds, training_seeds
 from sipp_pomdp.run.evaluate import evaluate, summarize, wilson_interval
 
 

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import torch
 
-from sipp_pomdp.agent.config import resolve_config
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.ppo import PPO, compute_gae, ppo_loss
+from sipp_pomdp.run.config import resolve_config
 from toy_env import Corridor, make_stacked
 
 import gymnasium as gym

@@ -6,8 +6,9 @@ import pytest
 import torch
 
 from sipp_pomdp.agent import precision
-from sipp_pomdp.agent.config import ConfigError, resolve_config, with_precision
+from sipp_pomdp.agent.config import ConfigError
 from sipp_pomdp.agent.ppo import PPO
+from sipp_pomdp.run.config import resolve_config, with_precision
 from toy_env import make_stacked
 
 

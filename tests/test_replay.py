@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 import torch
 
-from sipp_pomdp.agent.config import ConfigError, resolve_config
+from sipp_pomdp.agent.config import ConfigError
 from sipp_pomdp.agent.imitation import Episode
 from sipp_pomdp.agent.ppo import PPO
+from sipp_pomdp.run.config import resolve_config
 from toy_env import make_stacked
 
 DATA = Path(__file__).parent / "data"

@@ -56,7 +56,7 @@ def test_agent_imports_neither_arena_nor_atari():
     factories or the run layer that builds them; below it only the shared bottom modules."""
     files = sorted((PACKAGE / "agent").glob("*.py"))
     assert len(files) > 5
-    allowed = ["sipp_pomdp.agent", "sipp_pomdp.data", "sipp_pomdp.files"]
+    allowed = ["sipp_pomdp.agent", "sipp_pomdp.files"]
     upward = {}
     for path in files:
         bad = sorted(m for m in _sipp_imports(path)

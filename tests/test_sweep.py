@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from sipp_pomdp.agent.config import resolve_config, with_precision
+from sipp_pomdp.run.config import resolve_config, with_precision
 from sipp_pomdp.run.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
 
 TASKS = ["goal", "goal_tunnel"]

@@ -15,7 +15,8 @@ import torch
 import yaml
 
 from sipp_pomdp.agent import load_policy
-from sipp_pomdp.agent.config import ConfigError, available_presets, presets_dir, resolve_config
+from sipp_pomdp.agent.config import ConfigError
+from sipp_pomdp.run.config import available_presets, presets_dir, resolve_config
 from sipp_pomdp.run.rundir import BASE_COLUMNS
 
 TINY = ["--task", "goal", "--num-envs", "2", "--set", "ppo.n_steps=64", "--set", "ppo.epochs=1",

@@ -3,7 +3,7 @@
 Modules: ``networks`` (actor-critic), ``storage`` (rollout batch), ``ppo``
 (the algorithm), ``replay`` (REPLAY: the draw, and the one object PPO asks),
 ``imitation`` (REPLAY's buffer, recorder and playback), ``slots``
-(pausable envs), ``rnd``, ``config`` (every default, typed; presets), ``checkpoint``.
+(pausable envs), ``rnd``, ``config`` (its hyperparameters, typed), ``checkpoint``.
 This package's top level imports nothing heavy.
 """
 

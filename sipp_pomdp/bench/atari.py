@@ -27,11 +27,11 @@ import time
 import numpy as np
 import torch
 
-from sipp_pomdp.agent.config import resolve_config
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
 from sipp_pomdp.atari import make_atari_env, make_atari_vector_env, rom_id
 from sipp_pomdp.bench.results import write_rows
+from sipp_pomdp.run.config import resolve_config
 from sipp_pomdp.run.envs import make_env_fns, training_seeds
 
 

@@ -36,11 +36,11 @@ from pathlib import Path
 
 import torch
 
-from sipp_pomdp.agent.config import resolve_config, with_precision
 from sipp_pomdp.agent.ppo import PPO, auto_threads
 from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
 from sipp_pomdp.envs import make_env
 from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.config import resolve_config, with_precision
 from sipp_pomdp.run.envs import make_env_fns, training_seeds
 
 

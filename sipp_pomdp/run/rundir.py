@@ -15,9 +15,9 @@ from pathlib import Path
 import yaml
 
 from sipp_pomdp.agent import checkpoint
-from sipp_pomdp.agent.config import config_diff, dump, validate, with_precision
 from sipp_pomdp.atari import protocol_record
 from sipp_pomdp.files import atomic_write, writable_folder_problem
+from sipp_pomdp.run.config import config_diff, dump, validate, with_precision
 from sipp_pomdp.run.envs import make_env
 
 DEFAULT_AGENT = "sipp_replay"  # the preset of a new run that names none

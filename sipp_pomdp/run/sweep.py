@@ -33,11 +33,12 @@ from pathlib import Path
 
 import yaml
 
-from sipp_pomdp.agent.config import ConfigError, load_preset, override_key, resolve_config
+from sipp_pomdp.agent.config import ConfigError
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
 from sipp_pomdp.envs import packaged_arenas
 from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.config import load_preset, override_key, resolve_config
 from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
 from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
 

@@ -29,13 +29,13 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from sipp_pomdp.agent.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.agent.networks import Policy
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.envs import resolve_arena
 from sipp_pomdp.run import rundir
+from sipp_pomdp.run.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError, read_run_config
