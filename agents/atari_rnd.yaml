@@ -5,11 +5,12 @@
 # 84x84 gray, stack of 4, no life-loss terminals, 108,000 frames an episode);
 # scores are raw game scores. This preset states what differs from the
 # defaults (the arena settings; each field's meaning is in
-# sipp_pomdp/agent/config.py). Fields marked "CleanRL" are ppo_rnd_envpool.py's
-# defaults; the others say where they come from. Every field not stated here
-# is CleanRL's value too (n_steps, gae_lambda, lr, adam_eps, epochs,
-# max_grad_norm, norm_adv; gamma_int, ext_coef, int_coef, update_proportion
-# = 32 / num_envs, init_steps, feature_dim; REPLAY's threshold, draw, logp).
+# sipp_pomdp/agent/config.py and sipp_pomdp/run/config.py). Fields marked
+# "CleanRL" are ppo_rnd_envpool.py's defaults; the others say where they come
+# from. Every field not stated here is CleanRL's value too (n_steps,
+# gae_lambda, lr, adam_eps, epochs, max_grad_norm, norm_adv; gamma_int,
+# ext_coef, int_coef, update_proportion = 32 / num_envs, init_steps,
+# feature_dim; REPLAY's threshold, draw, logp).
 # Change any on the command line:
 #   sipp-pomdp train --atari Gravitar --agent atari_rnd --set total_steps=500000
 

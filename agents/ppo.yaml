@@ -2,7 +2,8 @@
 # ("Match or Replay", Chaudhary, Behera, Mondal; the values are listed in
 # ARENAS.md). Those settings are the defaults, so this preset states only its
 # per-task changes: every field, its default and where the value comes from
-# ("paper" = the paper's) is in sipp_pomdp/agent/config.py (the dataclasses).
+# ("paper" = the paper's) is in the dataclasses of sipp_pomdp/agent/config.py
+# (ppo, replay, rnd) and sipp_pomdp/run/config.py (env, train, the budget).
 # Any field can be changed on the command line:
 #   sipp-pomdp train --task goal --agent ppo --set ppo.lr=3e-4
 
