@@ -40,7 +40,15 @@ def move_into_place(tmp, path, keep_previous=None) -> None:
     becomes that one, so the last two are kept), then fsync the folder."""
     path = Path(path)
     if keep_previous is not None and path.exists():
-        os.replace(path, keep_previous)  # a kill between the two renames leaves the previous file
+        keep_previous = Path(keep_previous)
+        link = temp_beside(keep_previous)
+        link.unlink(missing_ok=True)
+        try:  # a hard link, so that ``path`` exists at every instant: a kill here loses nothing
+            os.link(path, link)
+            os.replace(link, keep_previous)
+        except OSError:  # a file system without hard links: a kill before the next rename leaves only previous
+            link.unlink(missing_ok=True)
+            os.replace(path, keep_previous)
     os.replace(tmp, path)
     fsync_dir(path.parent)
 

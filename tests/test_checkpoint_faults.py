@@ -29,6 +29,33 @@ def test_save_keeps_the_last_two(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["latest.pt", "previous.pt"]
 
 
+@pytest.mark.parametrize("hard_links", [True, False])
+def test_a_kill_between_the_rotation_and_the_new_checkpoint_loses_nothing(tmp_path, monkeypatch, hard_links):
+    """A SIGKILL after the old latest.pt became previous.pt but before the new one took its
+    place: with hard links latest.pt is still there; without, previous.pt is, and resume uses it."""
+    for step in (1, 2):
+        checkpoint.save(_state(step), tmp_path / "latest.pt", keep_previous=tmp_path / "previous.pt")
+    if not hard_links:
+        monkeypatch.setattr(files.os, "link", lambda *a: (_ for _ in ()).throw(OSError(errno.EPERM, "no links")))
+    real_replace = os.replace
+
+    def killed_before_the_new_file_lands(src, dst):
+        if Path(src).name.startswith(".latest.pt.tmp"):
+            raise KeyboardInterrupt  # the process dies here
+        real_replace(src, dst)
+
+    monkeypatch.setattr(files.os, "replace", killed_before_the_new_file_lands)
+    with pytest.raises(KeyboardInterrupt):
+        checkpoint.save(_state(3), tmp_path / "latest.pt", keep_previous=tmp_path / "previous.pt")
+    monkeypatch.undo()
+    assert (tmp_path / "latest.pt").exists() == hard_links
+    assert checkpoint.load(tmp_path / "previous.pt")["live_steps"] == 2
+    assert checkpoint.load_training_state(tmp_path, say=lambda m: None)["live_steps"] == 2
+    checkpoint.save(_state(3), tmp_path / "latest.pt", keep_previous=tmp_path / "previous.pt")  # the next save
+    assert checkpoint.load(tmp_path / "latest.pt")["live_steps"] == 3
+    assert sorted(p.name for p in tmp_path.iterdir() if not p.name.startswith(".")) == ["latest.pt", "previous.pt"]
+
+
 @pytest.mark.parametrize("damage", ["truncate", "random", "empty"])
 def test_a_corrupt_latest_falls_back_to_the_previous_one_saying_so(tmp_path, damage):
     for step in (1, 2):
