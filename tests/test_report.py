@@ -224,3 +224,20 @@ def test_no_probability_of_improvement_or_profiles_without_both_agents(tmp_path,
     assert "P(REPLAY > PPO)" not in capsys.readouterr().out
     assert not (out / "improvement.csv").exists()
     assert (out / "profiles.png").exists()  # one agent with 3 runs still has a profile
+
+
+def test_confidence_intervals_do_not_depend_on_numpy_global_state():
+    """rliable resamples with np.random.choice whatever random_state says: report seeds it,
+    so the same runs give the same CIs in every process (and leaves the global state alone)."""
+    import numpy as np
+
+    from sipp_pomdp.run.report import iqm_confidence_interval
+
+    x = np.array([0.1, 0.5, 0.9, 0.0, 0.3, 0.7])
+    found = []
+    for seed in (1, 2):
+        np.random.seed(seed)
+        before = np.random.get_state()[1].copy()
+        found.append(iqm_confidence_interval(x))
+        assert (np.random.get_state()[1] == before).all()
+    assert found[0] == found[1]

@@ -41,6 +41,7 @@ Every output file is written to a temporary name and renamed into place.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import math
@@ -308,12 +309,25 @@ def interquartile_mean(x: np.ndarray) -> float:
     return float(metrics.aggregate_iqm(np.asarray(x, dtype=float).reshape(-1, 1)))
 
 
+@contextlib.contextmanager
+def _seeded_numpy(seed: int):
+    """NumPy's global RNG seeded for the block, then restored: rliable's StratifiedBootstrap draws
+    its resamples with ``np.random.choice`` (its ``update_indices``) whatever ``random_state``
+    says, so without this every ``report`` printed slightly different CIs."""
+    state = np.random.get_state()
+    np.random.seed(seed)
+    try:
+        yield
+    finally:
+        np.random.set_state(state)
+
+
 def _interval(score_dict: dict, func, seed: int) -> tuple[float, float, float]:
     """rliable's point estimate and 95% stratified-bootstrap CI of ``func`` over ``score_dict``'s
     one entry -> (point, low, high)."""
     from rliable import library as rly  # here: ~1.4 s (arch, scipy); --help imports this module
 
-    with warnings.catch_warnings():  # arch warns about degenerate resamples of tiny samples
+    with warnings.catch_warnings(), _seeded_numpy(seed):  # arch warns about degenerate resamples of tiny samples
         warnings.simplefilter("ignore")
         points, intervals = rly.get_interval_estimates(
             score_dict, lambda *scores: np.array([func(*scores)]), reps=BOOTSTRAP_RESAMPLES,
@@ -608,7 +622,7 @@ def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path
     fig, axes = plt.subplots(1, len(order), figsize=(3.6 * len(order), 3.0), squeeze=False)
     for ax, task in zip(axes[0], order):
         scores = {s.agent: s.finals.reshape(-1, 1).astype(float) for s in tasks[task]}
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), _seeded_numpy(0):
             warnings.simplefilter("ignore")
             profiles, bands = rly.create_performance_profile(scores, taus, reps=2000)
         for agent in scores:
