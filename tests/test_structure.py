@@ -10,11 +10,13 @@ import sipp_pomdp
 PACKAGE = Path(sipp_pomdp.__file__).parent
 
 
-def _imported_modules(path: Path) -> set[str]:
-    """Every module a file imports, at the top or inside functions; ``from a import b`` counts a.b too."""
+def _imported_modules(path: Path, module_level_only: bool = False) -> set[str]:
+    """Every module a file imports, inside functions too unless ``module_level_only``;
+    ``from a import b`` counts a.b too."""
     package = "sipp_pomdp." + ".".join(path.relative_to(PACKAGE).with_suffix("").parts)
+    tree = ast.parse(path.read_text(), filename=str(path))
     found = set()
-    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+    for node in tree.body if module_level_only else ast.walk(tree):
         if isinstance(node, ast.Import):
             found.update(alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -28,42 +30,83 @@ def _imported_modules(path: Path) -> set[str]:
     return found
 
 
-def _sipp_imports(path: Path) -> set[str]:
-    return {m for m in _imported_modules(path) if m == "sipp_pomdp" or m.startswith("sipp_pomdp.")}
+def _sipp_imports(path: Path, module_level_only: bool = False) -> set[str]:
+    return {m for m in _imported_modules(path, module_level_only) if _inside(m, "sipp_pomdp")}
 
 
 def _inside(module: str, package: str) -> bool:
     return module == package or module.startswith(package + ".")
 
 
+def _modules() -> dict[str, Path]:
+    """Every module of the package by dotted name (a package by its own name, not ``__init__``)."""
+    out = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = list(path.relative_to(PACKAGE.parent).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        out[".".join(parts)] = path
+    return out
+
+
+def _imports_beyond(folder: str, allowed: list[str]) -> dict[str, list[str]]:
+    """file name -> the package modules it imports outside ``allowed``, for every file of ``folder``."""
+    files = sorted((PACKAGE / folder).glob("*.py"))
+    assert len(files) > 5
+    found = {}
+    for path in files:
+        bad = sorted(m for m in _sipp_imports(path) if m != "sipp_pomdp" and not any(_inside(m, a) for a in allowed))
+        if bad:
+            found[path.name] = bad
+    return found
+
+
 def test_arena_imports_nothing_above_it():
     """arena/ is the bottom half: it reads the shipped data folders and nothing else of the package
     (its command line lives in cli/arena.py)."""
-    files = sorted((PACKAGE / "arena").glob("*.py"))
-    assert len(files) > 5
-    upward = {}
-    for path in files:
-        allowed = ["sipp_pomdp.arena", "sipp_pomdp.data"]
-        bad = sorted(m for m in _sipp_imports(path)
-                     if m != "sipp_pomdp" and not any(_inside(m, a) for a in allowed))
-        if bad:
-            upward[path.name] = bad
+    upward = _imports_beyond("arena", ["sipp_pomdp.arena", "sipp_pomdp.data"])
     assert not upward, upward
 
 
 def test_agent_imports_neither_arena_nor_atari():
     """agent/ is the learning half: it knows Gymnasium spaces, not the arena, the Atari env, the env
     factories or the run layer that builds them; below it only the shared bottom modules."""
-    files = sorted((PACKAGE / "agent").glob("*.py"))
-    assert len(files) > 5
-    allowed = ["sipp_pomdp.agent", "sipp_pomdp.files"]
-    upward = {}
-    for path in files:
-        bad = sorted(m for m in _sipp_imports(path)
-                     if m != "sipp_pomdp" and not any(_inside(m, a) for a in allowed))
-        if bad:
-            upward[path.name] = bad
+    upward = _imports_beyond("agent", ["sipp_pomdp.agent", "sipp_pomdp.files"])
     assert not upward, upward
+
+
+# who may import the run layer: the command line, the run layer itself and the benchmarks (bench train
+# and atari build their envs with run.envs, as training does)
+MAY_IMPORT_RUN = ("sipp_pomdp.cli", "sipp_pomdp.run", "sipp_pomdp.bench")
+
+
+def test_run_layer_is_the_only_meeting_place():
+    for name, path in _modules().items():
+        if name.startswith(MAY_IMPORT_RUN):
+            continue
+        bad = sorted(m for m in _sipp_imports(path) if _inside(m, "sipp_pomdp.run"))
+        assert not bad, f"{name} imports the run layer: {bad}"
+
+
+def test_no_import_cycle_among_module_level_imports():
+    modules = _modules()
+    graph = {name: {m for m in _sipp_imports(path, module_level_only=True) if m in modules and m != name}
+             for name, path in modules.items()}
+    state: dict[str, int] = {}  # 1: on the current path, 2: done
+
+    def visit(name: str, path: list[str]) -> None:
+        state[name] = 1
+        for dep in sorted(graph[name]):
+            if state.get(dep) == 1:
+                cycle = path[path.index(dep):] + [dep] if dep in path else [name, dep]
+                raise AssertionError("import cycle: " + " -> ".join(cycle))
+            if dep not in state:
+                visit(dep, path + [dep])
+        state[name] = 2
+
+    for name in sorted(graph):
+        if name not in state:
+            visit(name, [name])
 
 
 def test_the_walker_sees_function_local_imports():
