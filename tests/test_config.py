@@ -78,14 +78,18 @@ def test_every_default_has_a_comment():
     assert seen == classes
 
 
+def _refused(tmp_path, files: dict[str, str], match: str) -> None:
+    """Writing ``files`` and loading the first is a ConfigError matching ``match``."""
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    with pytest.raises(ConfigError, match=match):
+        load_preset(str(tmp_path / next(iter(files))))
+
+
 def test_base_chains_cycles_and_unknown_bases(tmp_path):
-    (tmp_path / "a.yaml").write_text("base: b.yaml\nppo: {lr: 3.0e-4}\n")
-    (tmp_path / "b.yaml").write_text("base: a.yaml\n")
-    with pytest.raises(ConfigError, match=r"b\.yaml: base: a makes a cycle"):
-        load_preset(str(tmp_path / "a.yaml"))
-    (tmp_path / "c.yaml").write_text("base: nonesuch\n")
-    with pytest.raises(ConfigError, match=r"c\.yaml: base: no agent preset named 'nonesuch'"):
-        load_preset(str(tmp_path / "c.yaml"))
+    _refused(tmp_path, {"a.yaml": "base: b.yaml\nppo: {lr: 3.0e-4}\n", "b.yaml": "base: a.yaml\n"},
+             r"b\.yaml: base: a makes a cycle")
+    _refused(tmp_path, {"c.yaml": "base: nonesuch\n"}, r"c\.yaml: base: no agent preset named 'nonesuch'")
     # a user file over a shipped preset, chained: its overrides merge with the shipped ones
     (tmp_path / "mine.yaml").write_text("base: rnd_sipp\nreplay: {prob: 0.5}\n"
                                         "overrides: {goal: {num_envs: 2}, goal_tunnel: {total_steps: 5}}\n")
@@ -94,15 +98,10 @@ def test_base_chains_cycles_and_unknown_bases(tmp_path):
     assert preset["overrides"] == {"goal": {"total_steps": 1000000, "num_envs": 2}, "goal_tunnel": {"total_steps": 5}}
     config = resolve_config(str(tmp_path / "mine.yaml"), "arena", "goal", 0)
     assert (config["total_steps"], config["num_envs"], config["agent"]["rnd"]["enabled"]) == (1000000, 2, True)
-    (tmp_path / "bad.yaml").write_text("base: ppo\nppo: {learning_rate: 1}\n")
-    with pytest.raises(ConfigError, match=r"bad\.yaml\.ppo: unknown key 'learning_rate'"):
-        load_preset(str(tmp_path / "bad.yaml"))
-    (tmp_path / "list.yaml").write_text("overrides: [goal]\n")
-    with pytest.raises(ConfigError, match=r"list\.yaml: overrides: expected a mapping"):
-        load_preset(str(tmp_path / "list.yaml"))
-    (tmp_path / "typo.yaml").write_text("bsae: ppo\n")
-    with pytest.raises(ConfigError, match="unknown keys"):
-        load_preset(str(tmp_path / "typo.yaml"))
+    _refused(tmp_path, {"bad.yaml": "base: ppo\nppo: {learning_rate: 1}\n"},
+             r"bad\.yaml\.ppo: unknown key 'learning_rate'")
+    _refused(tmp_path, {"list.yaml": "overrides: [goal]\n"}, r"list\.yaml: overrides: expected a mapping")
+    _refused(tmp_path, {"typo.yaml": "bsae: ppo\n"}, "unknown keys")
 
 
 def test_types_come_from_the_fields():
