@@ -19,6 +19,7 @@ import numpy as np
 from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.envs import FRAME_STACK
 from sipp_pomdp.envs import make_env as make_arena_env
+from sipp_pomdp.run.config import ENV_KINDS
 
 EVAL_SEED_BASE = 2**31
 # The keys of a config's env section that are ArenaEnv keyword arguments (train, evaluate and record
@@ -31,23 +32,27 @@ def arena_kwargs(env_config: dict) -> dict:
     return {k: env_config[k] for k in ENV_KEYS if env_config.get(k) is not None}
 
 
+def check_kind(kind: str) -> None:
+    """A ValueError for an env kind the factory cannot build."""
+    if kind not in ENV_KINDS:
+        raise ValueError(f"unknown env kind {kind!r}; expected " + " or ".join(map(repr, ENV_KINDS)))
+
+
 def make_env(env_config: dict, render_mode: str | None = None):
     """One frame-stacked env for ``env_config`` (a module-level function, so
     factories pickle into env worker processes)."""
     kind, name = env_config["kind"], env_config["name"]
+    check_kind(kind)
     if kind == "arena":
         env = make_arena_env(name, render_mode=render_mode, **arena_kwargs(env_config))
         return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack") or FRAME_STACK,
                                                   padding_type="reset")
-    if kind == "atari":
-        return make_atari_env(name)
-    raise ValueError(f"unknown env kind {kind!r}; expected 'arena' or 'atari'")
+    return make_atari_env(name)
 
 
 def make_env_fn(env_config: dict, render_mode: str | None = None) -> Callable:
     """A picklable zero-argument factory of one frame-stacked env."""
-    if env_config["kind"] not in ("arena", "atari"):
-        raise ValueError(f"unknown env kind {env_config['kind']!r}; expected 'arena' or 'atari'")
+    check_kind(env_config["kind"])  # here, not in an env worker
     return functools.partial(make_env, dict(env_config), render_mode)
 
 

@@ -222,8 +222,6 @@ class EnvSpec:
 def make_recording_env(spec: EnvSpec):
     """One env whose observation is the frame stack the policy was trained on; on Atari (the
     training protocol, frame for frame) cut at ``max_steps`` when it is given."""
-    if spec.kind not in ("arena", "atari"):
-        raise ValueError(f"unknown env kind {spec.kind!r} (expected 'arena' or 'atari')")
     kwargs = dict(spec.kwargs)
     env = make_env({"kind": spec.kind, "name": spec.name, **kwargs, "frame_stack": spec.frame_stack})
     if spec.kind == "atari" and kwargs.get("max_steps") is not None:

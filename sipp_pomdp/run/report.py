@@ -55,6 +55,7 @@ import yaml
 
 from sipp_pomdp.atari import game_name
 from sipp_pomdp.files import atomic_path, atomic_write
+from sipp_pomdp.run.config import ENV_KINDS
 
 # Order of the paper's five tasks; other envs follow alphabetically.
 TASK_ORDER = ["goal", "goal_behind_wall", "goal_tunnel", "goal_occluded_tunnel", "goal_on_wall"]
@@ -184,8 +185,8 @@ def load_run(path: str | Path) -> Run:
         env_kind, env_name, agent_name = str(env["kind"]), str(env["name"]), str(agent["name"])
     except (TypeError, KeyError) as exc:
         raise ReportError(f"{config_path}: expected keys env.kind, env.name and agent.name ({exc!r} missing)") from None
-    if env_kind not in ("arena", "atari"):
-        raise ReportError(f"{config_path}: env.kind is {env_kind!r}, expected 'arena' or 'atari'")
+    if env_kind not in ENV_KINDS:
+        raise ReportError(f"{config_path}: env.kind is {env_kind!r}, expected " + " or ".join(map(repr, ENV_KINDS)))
     metric = "success_rate" if env_kind == "arena" else "episode_return"
 
     with open(metrics_path, newline="") as f:
