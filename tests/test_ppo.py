@@ -98,6 +98,28 @@ def test_network_takes_uint8_stacks_and_orders_channels_frame_major():
         net(torch.zeros(1, 4, 84, 84, dtype=torch.uint8))
 
 
+@pytest.mark.parametrize("obs_shape", [(4, 84, 84, 3), (4, 84, 84)])
+@pytest.mark.parametrize("precision", ["fp32", "bf16"])
+def test_an_arranged_batch_gives_the_same_outputs_and_bf16_input_equals_autocasts(obs_shape, precision):
+    # PPO's update arranges its batch once and feeds minibatches of it with arranged=True:
+    # the outputs must not change; under bf16 the trunk gets uint8 -> bf16 directly, which
+    # must equal what autocast made of the float32 input before
+    torch.manual_seed(0)
+    net = ActorCritic(obs_shape, 9, precision=precision)
+    obs = torch.randint(0, 256, (5,) + obs_shape, dtype=torch.uint8)
+    arranged = net.arrange(obs)
+    assert arranged.dtype == torch.uint8 and arranged.shape == (5,) + net.input_shape
+    with torch.no_grad():
+        for a, b in zip(net(obs), net(arranged[[4, 0]], arranged=True)):
+            if a is not None:
+                assert torch.equal(a[[4, 0]], b)
+    autocast_input = arranged.float().mul_(1.0 / 255.0).to(torch.bfloat16 if precision == "bf16" else torch.float32)
+    assert torch.equal(net.preprocess(obs), autocast_input)
+    if len(obs_shape) == 4:  # (grayscale stacks have the arranged shape: only their memory order differs)
+        with pytest.raises(ValueError, match="arranged"):
+            net(obs, arranged=True)
+
+
 def test_grayscale_stacks_have_four_channels():
     net = ActorCritic((4, 84, 84), 6, intrinsic_value=True)
     logits, value, value_int = net(torch.zeros(3, 4, 84, 84, dtype=torch.uint8))

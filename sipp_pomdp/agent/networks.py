@@ -75,28 +75,46 @@ class ActorCritic(nn.Module):
     def device(self) -> torch.device:
         return self.policy.weight.device
 
-    def preprocess(self, obs) -> torch.Tensor:
-        """uint8 stacks (B, *obs_shape) on any device -> float (B, C, 84, 84) in [0, 1] on ours."""
+    def arrange(self, obs) -> torch.Tensor:
+        """uint8 stacks (B, *obs_shape) on any device -> uint8 (B, C, 84, 84) on ours, laid out as
+        the trunk reads it (channels_last on CPU).
+
+        The layout change is a strided uint8 copy that costs more than the trunk's forward
+        on CPU (22 ms for a 146-sample minibatch, issue 12), so PPO's update arranges its
+        batch once and passes ``arranged=True`` for each minibatch of each epoch."""
         x = torch.as_tensor(obs).to(self.device, non_blocking=True)
         if tuple(x.shape[1:]) != self.obs_shape:
             raise ValueError(f"expected observations of shape (B, {self.obs_shape}), got {tuple(x.shape)}")
         if self.rgb:  # (B, F, H, W, 3) -> (B, H, W, F*3) -> a channels_last (B, F*3, H, W) view
             b, f, h, w, c = x.shape
             x = x.permute(0, 2, 3, 1, 4).reshape(b, h, w, f * c).permute(0, 3, 1, 2)
-            if not self.channels_last:
-                x = x.contiguous()
-        elif self.channels_last:
-            x = x.contiguous(memory_format=torch.channels_last)
-        return x.float().mul_(1.0 / 255.0)
+        return x.contiguous(memory_format=torch.channels_last if self.channels_last else torch.contiguous_format)
 
-    def forward(self, obs):
+    def preprocess(self, obs, arranged: bool = False) -> torch.Tensor:
+        """uint8 stacks (or ``arrange``'s output) -> the trunk's input in [0, 1]: float32, or
+        bfloat16 under bf16, converted straight from uint8 (the values autocast would give
+        from float32, one pass fewer: 0..255 are exact in bfloat16 and the scaling rounds once)."""
+        x = obs if arranged else self.arrange(obs)
+        if tuple(x.shape[1:]) != self.input_shape:
+            raise ValueError(f"expected arranged observations of shape (B, {self.input_shape}), got {tuple(x.shape)}")
+        dtype = torch.bfloat16 if self.precision == "bf16" else torch.float32
+        return x.to(dtype).mul_(1.0 / 255.0)
+
+    @property
+    def input_shape(self) -> tuple[int, int, int]:
+        """(C, 84, 84): what ``arrange`` gives per sample."""
+        return (input_channels(self.obs_shape),) + self.obs_shape[-3:-1] if self.rgb else self.obs_shape
+
+    def forward(self, obs, arranged: bool = False):
         """-> (logits (B, A), value (B,), intrinsic value (B,) or None), all float32.
 
+        ``arranged``: ``obs`` is ``arrange``'s output, not frame stacks.
         Under bf16 only the trunk runs in bfloat16; the heads take its features
         as float32, so logits (and so log-probabilities and PPO's ratios) keep
         fp32 resolution."""
+        x = self.preprocess(obs, arranged)
         with autocast(self.precision, self.device):
-            hidden = self.trunk(self.preprocess(obs))
+            hidden = self.trunk(x)
         hidden = hidden.float()
         value_int = self.value_int(hidden).squeeze(-1) if self.value_int is not None else None
         return self.policy(hidden), self.value(hidden).squeeze(-1), value_int

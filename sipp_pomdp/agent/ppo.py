@@ -390,12 +390,13 @@ class PPO:
         if cfg.minibatches > n:
             raise ValueError(f"ppo.minibatches={cfg['minibatches']} exceeds the batch of {n} samples")
         torch.set_num_threads(self.update_threads)
+        obs = self.model.arrange(batch["obs"])  # once, not once per minibatch and epoch (networks.py)
         self.model.train()
         totals: dict[str, float] = {}
         updates = 0
         for _ in range(cfg.epochs):
             for idx in torch.randperm(n, device=self.device).tensor_split(cfg.minibatches):
-                logits, new_values, new_values_int = self.model(batch["obs"][idx])
+                logits, new_values, new_values_int = self.model(obs[idx], arranged=True)
                 dist = Categorical(logits=logits)
                 loss, stats = ppo_loss(
                     dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
