@@ -2,6 +2,8 @@
 handling; REPLAY inside the collector (values/log-probs from the current
 network, live-step counting, the replayed fraction)."""
 
+import functools
+
 import numpy as np
 import pytest
 import torch
@@ -273,8 +275,6 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
 
 
 def test_env_worker_processes_step_like_in_process_slots():
-    import functools
-
     from sipp_pomdp.agent.slots import EnvSlots, ProcessEnvSlots
 
     fns = [functools.partial(make_stacked, goal=3, max_steps=7)] * 3
@@ -292,6 +292,21 @@ def test_env_worker_processes_step_like_in_process_slots():
                 assert (a[i].final_obs is None) == (b[i].final_obs is None)
     finally:
         workers.close()
+
+
+def test_the_training_process_steps_a_share_and_the_default_leaves_it_a_core():
+    from sipp_pomdp.agent.slots import ProcessEnvSlots, default_env_workers
+
+    # one worker per core besides the training process, which steps a block of envs itself
+    assert [default_env_workers(8, cores) for cores in (1, 2, 4, 16)] == [0, 1, 3, 7]
+    assert default_env_workers(1, 16) == 0 and default_env_workers(3, 16) == 2
+    fns = [functools.partial(make_stacked, goal=3, max_steps=7)] * 5
+    slots = ProcessEnvSlots(fns, workers=9)  # at most one env per worker, one left here
+    try:
+        assert slots.workers == 4 and list(slots.local_block) == [0]
+        assert [list(b) for b in slots.blocks] == [[1], [2], [3], [4]]
+    finally:
+        slots.close()
 
 
 def test_after_the_rnd_warm_up_every_slot_starts_its_first_episode_from_a_reset():

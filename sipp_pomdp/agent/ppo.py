@@ -157,7 +157,12 @@ class PPO:
         # stage sets it again: PPOs with different settings can share a process.
         self.update_threads = update_threads or auto_threads()
         torch.set_num_threads(self.update_threads)
-        self.envs = make_slots(env_fns, env_workers)  # env_workers > 0: envs step in worker processes
+        self.envs = make_slots(env_fns, env_workers)  # env_workers > 0: envs step in worker processes too
+        # The collection's forward gets the cores the env workers do not use: an OpenMP team's
+        # idle threads spin for a while after each op, on the cores the workers then need. With
+        # one worker on 2 cores, a step of 8 envs took 9.9 ms after a 2-thread forward and 5.5 ms
+        # after a 1-thread one, whose forward is 0.5 ms slower (benchmarks/env_slots.py, issue 12).
+        self.collect_threads = max(1, self.update_threads - self.envs.workers)
         self.num_envs = self.envs.num_envs
         self.obs_shape = tuple(self.envs.single_observation_space.shape)
         self.stack_size = self.obs_shape[0]
@@ -257,10 +262,9 @@ class PPO:
     @torch.inference_mode()
     def collect(self) -> dict:
         """Fill the storage with one rollout -> stats of this rollout."""
-        # The envs and the network take turns (step_many waits for every slot
-        # before the next forward), so the forward may use every core: measured
-        # here, a forward of 8 arena stacks takes 6.7 ms on 2 threads, 10.2 on 1.
-        torch.set_num_threads(self.update_threads)
+        # The envs and the network take turns (step_many waits for every slot before the
+        # next forward); the forward uses the cores no env worker needs (__init__).
+        torch.set_num_threads(self.collect_threads)
         s, gamma = self.storage, self.cfg.gamma
         reward_clip = self.cfg.reward_clip
         zero_logp = self.replay is not None and self.replay.zero_logp

@@ -12,15 +12,18 @@ beside the next episode's first one, which waits, untouched, while the slot
 replays.
 
 ``EnvSlots`` steps the envs in this process, one after another.
-``ProcessEnvSlots`` gives the same interface with the envs split over worker
-processes (each owns a contiguous block of slots and steps only the slots it
-is sent), so rendering runs on all cores while the learner waits for it; it
-starts workers with ``forkserver`` so no GL state is inherited.
+``ProcessEnvSlots`` gives the same interface with the envs split into blocks:
+one stepped in this process, the others in worker processes (each owns a
+contiguous block of slots and steps only the slots it is sent), so rendering
+runs on all cores while the learner waits for it; it starts workers with
+``forkserver`` so no GL state is inherited.
 """
 
 from __future__ import annotations
 
 import multiprocessing
+import os
+import time
 import traceback
 from dataclasses import dataclass
 from typing import Any, Callable
@@ -59,6 +62,8 @@ class EnvSlots:
     def num_envs(self) -> int:
         return len(self.envs)
 
+    workers = 0  # env worker processes: none, all envs step here
+
     def reset(self, seeds: list[int]) -> np.ndarray:
         """Reset every env with its own seed -> stacked observations (N, *obs_shape)."""
         return np.stack([env.reset(seed=int(s))[0] for env, s in zip(self.envs, seeds)])
@@ -79,13 +84,44 @@ class EnvSlots:
             env.close()
 
 
-def _worker(conn, env_fns) -> None:
+# How long a worker polls for its next command before it blocks, where it has a core of its
+# own: it covers the learner's forward pass between two steps. A process that sleeps between
+# steps steps 40-70% slower after it wakes on a small VM (benchmarks/vector_latency.py); polling
+# took 5-9% off a step of 8 envs here (benchmarks/env_slots.py, issue 12).
+POLL_SECONDS = 0.010
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity mask; every core where that is unknown)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # not Linux
+        return os.cpu_count() or 1
+
+
+def default_env_workers(num_envs: int, cores: int | None = None) -> int:
+    """Env worker processes for ``num_envs`` envs on ``cores`` cores (default: this process's):
+    one per core besides the training process's own, which steps a share too (ProcessEnvSlots)."""
+    cores = usable_cores() if cores is None else cores
+    return max(0, min(num_envs, cores) - 1)
+
+
+def _next_command(conn, poll_seconds: float):
+    """``conn.recv()``, after polling for up to ``poll_seconds`` instead of sleeping at once."""
+    if poll_seconds > 0 and not conn.poll():
+        deadline = time.perf_counter() + poll_seconds
+        while not conn.poll() and time.perf_counter() < deadline:
+            pass
+    return conn.recv()
+
+
+def _worker(conn, env_fns, poll_seconds: float = 0.0) -> None:
     """A worker process: owns ``env_fns``' envs, answers reset/step/close."""
     try:
         slots = EnvSlots(env_fns)
         conn.send(("ok", (slots.single_observation_space, slots.single_action_space)))
         while True:
-            command, data = conn.recv()
+            command, data = _next_command(conn, poll_seconds)
             if command == "reset":
                 conn.send(("ok", slots.reset(data)))
             elif command == "step":
@@ -104,29 +140,50 @@ def _worker(conn, env_fns) -> None:
 
 
 class ProcessEnvSlots:
-    """``EnvSlots`` with the envs in ``workers`` processes (blocks of slots)."""
+    """``EnvSlots`` with the envs split into blocks of slots: one stepped in this process,
+    one in each of ``workers`` worker processes.
 
-    def __init__(self, env_fns: list[Callable[[], gym.Env]], workers: int):
-        if not env_fns:
-            raise ValueError("need at least one env")
-        workers = max(1, min(workers, len(env_fns)))
+    This process steps its own block between sending the workers their actions and reading
+    their results, instead of sleeping while they step: on 2 cores, this process and one
+    worker stepped 8 envs 1.5-1.7x as fast as this process alone, two workers with this
+    process waiting 1.1-1.3x (benchmarks/env_slots.py, issue 12). Workers poll for their
+    next command (``POLL_SECONDS``) while the processes fit the cores, else block at once.
+    """
+
+    def __init__(self, env_fns: list[Callable[[], gym.Env]], workers: int, poll_seconds: float | None = None):
+        if len(env_fns) < 2:
+            raise ValueError("need at least two envs to share them with worker processes")
+        workers = max(1, min(workers, len(env_fns) - 1))
+        if poll_seconds is None:
+            poll_seconds = POLL_SECONDS if workers + 1 <= usable_cores() else 0.0
+        bounds = np.linspace(0, len(env_fns), workers + 2).round().astype(int)
+        self.local_block = range(bounds[0], bounds[1])
+        self.blocks = [range(bounds[w], bounds[w + 1]) for w in range(1, workers + 1)]  # the workers'
+        self.local = EnvSlots([env_fns[i] for i in self.local_block])
         ctx = multiprocessing.get_context("forkserver")
-        bounds = np.linspace(0, len(env_fns), workers + 1).round().astype(int)
-        self.blocks = [range(bounds[w], bounds[w + 1]) for w in range(workers)]
         self.conns, self.procs = [], []
         for block in self.blocks:
             parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(child, [env_fns[i] for i in block]), daemon=True)
+            proc = ctx.Process(target=_worker, args=(child, [env_fns[i] for i in block], poll_seconds),
+                               daemon=True)
             proc.start()
             child.close()
             self.conns.append(parent)
             self.procs.append(proc)
-        self.single_observation_space, self.single_action_space = [self._receive(c) for c in self.conns][0]
+        for conn in self.conns:
+            self._receive(conn)  # each worker's spaces: its envs are built
+        self.single_observation_space = self.local.single_observation_space
+        self.single_action_space = self.local.single_action_space
         self._num_envs = len(env_fns)
 
     @property
     def num_envs(self) -> int:
         return self._num_envs
+
+    @property
+    def workers(self) -> int:
+        """Env worker processes besides this one."""
+        return len(self.blocks)
 
     def _receive(self, conn):
         try:
@@ -142,7 +199,8 @@ class ProcessEnvSlots:
     def reset(self, seeds: list[int]) -> np.ndarray:
         for conn, block in zip(self.conns, self.blocks):
             conn.send(("reset", [seeds[i] for i in block]))
-        return np.concatenate([self._receive(conn) for conn in self.conns])
+        here = self.local.reset([seeds[i] for i in self.local_block])
+        return np.concatenate([here] + [self._receive(conn) for conn in self.conns])
 
     def step_many(self, actions: dict[int, int]) -> dict[int, SlotStep]:
         asked = []
@@ -151,7 +209,8 @@ class ProcessEnvSlots:
             if mine:
                 conn.send(("step", mine))
                 asked.append(w)
-        results = {}
+        # this process's block while the workers step theirs
+        results = {i: self.local.step(i, a) for i, a in actions.items() if i in self.local_block}
         for w in asked:
             start = self.blocks[w].start
             results.update({start + i: r for i, r in self._receive(self.conns[w]).items()})
@@ -169,8 +228,11 @@ class ProcessEnvSlots:
             if proc.is_alive():
                 proc.terminate()
         self.conns, self.procs = [], []
+        if self.local is not None:
+            self.local.close()
+            self.local = None
 
 
 def make_slots(env_fns: list[Callable[[], gym.Env]], workers: int = 0):
-    """In-process slots (``workers`` = 0) or ``workers`` env processes."""
-    return ProcessEnvSlots(env_fns, workers) if workers > 0 else EnvSlots(env_fns)
+    """In-process slots (``workers`` = 0, or one env) or this process and ``workers`` env processes."""
+    return ProcessEnvSlots(env_fns, workers) if workers > 0 and len(env_fns) > 1 else EnvSlots(env_fns)

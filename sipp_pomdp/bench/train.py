@@ -38,6 +38,7 @@ import torch
 
 from sipp_pomdp.agent.ppo import PPO, auto_threads
 from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
+from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.envs import make_env
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import resolve_config, with_precision
@@ -129,8 +130,7 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
         print(f"bench train: error: --device {device}: CUDA is not available here", file=sys.stderr)
         return 2
     precision, why = resolve(precision, device)
-    cores = os.cpu_count() or 1
-    workers = env_workers if env_workers is not None else (min(num_envs, cores) if cores > 1 else 0)
+    workers = default_env_workers(num_envs) if env_workers is None else env_workers
     torch.set_num_threads(threads)
     batch = n_steps * num_envs
     device_name = torch.cuda.get_device_name(torch.device(device)) if device.startswith("cuda") else "CPU"

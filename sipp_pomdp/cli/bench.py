@@ -34,7 +34,7 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--iterations", type=int, default=3, help="timed iterations per variant (default 3)")
     parser.add_argument("--max-steps", type=int, default=100, help="episode length cap (default 100)")
     parser.add_argument("--threads", type=int, default=0, help="torch threads for both (default: the cores this process may use)")
-    parser.add_argument("--env-workers", type=int, help="our env processes (default: one per core)")
+    parser.add_argument("--env-workers", type=int, help="our env worker processes besides the learner's (default: one per core besides its own)")
     parser.add_argument("--device", default="cpu", help="torch device of both learners, e.g. cuda (default cpu)")
     parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
                         help="our learner's train.precision (default auto, as train); SB3 runs fp32")

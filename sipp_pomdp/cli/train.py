@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import os
 import signal
 import sys
 from pathlib import Path
 
 from sipp_pomdp.agent.config import ConfigError
+from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.run import rundir
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError
 
@@ -29,8 +29,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override any config field, e.g. --set ppo.lr=3e-4 (repeatable)")
     parser.add_argument("--env-workers", type=int, metavar="N",
-                        help="processes stepping the envs; 0 = in the training process "
-                             "(default: one per CPU core, at most --num-envs)")
+                        help="env worker processes besides the training process, which steps a share "
+                             "of the envs too; 0 = all in the training process (default: one per CPU "
+                             "core besides its own, at most --num-envs minus one)")
     parser.add_argument("--video-every", type=int, default=0, metavar="N",
                         help="record an episode video into RUN/videos every N live steps (0 = never)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -53,9 +54,7 @@ def run(args: argparse.Namespace) -> int:
         config, run_dir, resume = resolve_run(_env(args), args.agent, args.seed, args.steps, args.num_envs, args.set,
                                               args.device, args.run_dir, args.resume)
         rundir.check_writable(run_dir)
-        workers = args.env_workers
-        if workers is None:
-            workers = min(config["num_envs"], os.cpu_count() or 1) if (os.cpu_count() or 1) > 1 else 0
+        workers = default_env_workers(config["num_envs"]) if args.env_workers is None else args.env_workers
         train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
               video_every=args.video_every, env_workers=workers)
     except (ConfigError, RunDirError) as exc:

@@ -34,6 +34,7 @@ from pathlib import Path
 import yaml
 
 from sipp_pomdp.agent.config import ConfigError
+from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
 from sipp_pomdp.envs import packaged_arenas
@@ -502,11 +503,6 @@ class Display:
 # --------------------------------------------------------------------------- starting a run
 
 
-def env_workers_for(cpus: int, num_envs: int) -> int:
-    """Env processes for a run of ``cpus`` cores: one per core, none (in-process) on one core."""
-    return min(num_envs, cpus) if cpus > 1 else 0
-
-
 def _child_setup(cores: list[int] | None) -> None:
     """In the train process, before exec: pin it (its threads and env workers inherit the pinning,
     and train.torch_threads=0 then means these cores), and have it stopped if the sweep dies."""
@@ -525,7 +521,7 @@ def start_train(cell: Cell, cpus: int, cores: list[int] | None, gpus: str | None
     env = {**os.environ, "OMP_NUM_THREADS": str(cpus)}
     if gpus is not None:
         env["CUDA_VISIBLE_DEVICES"] = gpus
-    argv = cell.train_argv(env_workers_for(cpus, cell.config["num_envs"]), device)
+    argv = cell.train_argv(default_env_workers(cell.config["num_envs"], cpus), device)
     with open(log_dir / f"{cell.name}.log", "ab") as log:
         log.write(f"\n$ sipp-pomdp train {' '.join(argv)}  # {time.strftime('%Y-%m-%d %H:%M:%S')} "
                   f"on {socket.gethostname()}\n".encode())
