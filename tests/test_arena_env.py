@@ -136,6 +136,20 @@ def test_info_and_views():
     assert env.render_first_person(128).shape == (128, 128, 3)
 
 
+def test_info_goal_pos_is_the_nearest_good_goal_not_yet_eaten():
+    # two good goals (GoodGoalMulti: the first eaten does not end the episode), a bad one nearest
+    items = (AGENT_AT.format(x=20, z=10, r=0) + item("BadGoal", 20, 12) + item("GoodGoalMulti", 20, 14)
+             + item("GoodGoalMulti", 30, 30))
+    env = ArenaEnv(arena(items))
+    _, info = env.reset(seed=0)
+    assert info["goal_pos"][[0, 2]] == pytest.approx([20, 14], abs=0.1)
+    env._eaten[1] = True  # the near good goal eaten: the far one is next
+    assert env._info(done=False)["goal_pos"][[0, 2]] == pytest.approx([30, 30], abs=0.1)
+    env._eaten[2] = True
+    assert np.isnan(env._info(done=False)["goal_pos"]).all()
+    env.close()
+
+
 def test_light_box_is_pushed_faster_than_heavy_box():
     # Animal-AI's masses (agent 100, LightBlock 220, HeavyBlock 420) against the agent's 60 u/s^2
     # push: both yield; over 5 steps (0.6 s) the light block goes about 2.6 units, the heavy about 1.5.

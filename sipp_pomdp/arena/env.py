@@ -365,10 +365,25 @@ class ArenaEnv(gymnasium.Env):
                 out.append([p[0], p[2] - g.radius, p[1]])
         return np.array(out, dtype=np.float64).reshape(-1, 3)
 
+    def _nearest_goal(self, agent: np.ndarray) -> np.ndarray:
+        """The row of ``goal_positions()`` nearest ``agent`` (the first of equals), NaNs if none.
+
+        In plain floats: numpy's per-call cost on 3-vectors was a tenth of a step's own
+        Python (issue 12); the squares add in numpy's order, so the choice is the same."""
+        ax, ay, az = float(agent[0]), float(agent[1]), float(agent[2])
+        xpos, best, nearest = self.data.xpos, math.inf, None
+        for k, g in enumerate(self.world.goals):
+            if g.reward > 0 and not self._eaten[k]:
+                p = xpos[g.body]
+                x, y, z = float(p[0]), float(p[2]) - g.radius, float(p[1])
+                d = (x - ax) ** 2 + (y - ay) ** 2 + (z - az) ** 2
+                if d < best:
+                    best, nearest = d, (x, y, z)
+        return np.array(nearest) if nearest is not None else np.full(3, np.nan)
+
     def _info(self, done: bool) -> dict:
         agent = self.agent_position
-        goals = self.goal_positions()
-        goal = goals[np.argmin(((goals - agent) ** 2).sum(axis=1))] if len(goals) else np.full(3, np.nan)
+        goal = self._nearest_goal(agent)
         passed = None
         if done and self._arena.pass_mark is not None:
             passed = bool(self._score >= self._arena.pass_mark)

@@ -29,7 +29,7 @@ import time
 import mujoco
 import numpy as np
 
-from sipp_pomdp.arena.env import MOVES, TURNS, ArenaEnv
+from sipp_pomdp.arena.env import DECISION_PERIOD, FRAME_SKIP, MOVES, TURNS, ArenaEnv
 from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
 from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.envs import TASKS, make_env, make_vector_env, resolve_arena
@@ -158,7 +158,7 @@ def run(tasks=None, steps=1000, rounds=3, processes=(2,), seconds=8.0, vector=(2
     """The env benchmark; ``tasks`` None: every task; results also to the CSV file ``csv_path``."""
     tasks = tasks or list(TASKS)
     rows = []
-    print(f"env benchmark: 84x84, frame-skip 2, {steps} steps x {rounds} rounds, "
+    print(f"env benchmark: 84x84, frame-skip {FRAME_SKIP} x {DECISION_PERIOD} physics frames, {steps} steps x {rounds} rounds, "
           f"LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', '0 (default)')}")
     print(f"{'task':<22} {'env steps/s':>12} {'raw MuJoCo':>11} {'ratio':>6}")
     for task in tasks:
