@@ -11,6 +11,7 @@ import gymnasium
 from sipp_pomdp.arena.env import ArenaEnv
 from sipp_pomdp.arena.files import packaged_arenas, resolve_arena  # noqa: F401 - part of this module's face
 from sipp_pomdp.registration import ARENA_ID, TASK_IDS
+from sipp_pomdp.vector import SharedVectorEnv
 
 TASKS = dict(TASK_IDS)
 FRAME_STACK = 4
@@ -41,9 +42,11 @@ def make_vector_env(name_or_path, num_envs: int, frame_stack: int = FRAME_STACK,
                     vectorization: str = "async", **kwargs) -> gymnasium.vector.VectorEnv:
     """N copies, each stacking its last ``frame_stack`` frames: obs (N, 4, 84, 84, 3) uint8.
 
-    ``async`` runs each copy in its own process (started by forkserver, so no GL
-    state is inherited); ``sync`` steps them in this process. Seed them at the
-    first reset: Gymnasium's ``venv.reset(seed=s)`` seeds copy i with ``s + i``.
+    ``async`` runs each copy in its own process (Gymnasium's AsyncVectorEnv, started
+    by forkserver, so no GL state is inherited); ``sync`` steps them in this process;
+    ``shared`` steps a share here and the rest in one worker per remaining core, with
+    same-step autoreset (sipp_pomdp.vector.SharedVectorEnv: the fastest on few cores).
+    Seed them at the first reset: ``venv.reset(seed=s)`` seeds copy i with ``s + i``.
     """
     if num_envs < 1:
         raise ValueError("num_envs must be >= 1")
@@ -53,6 +56,8 @@ def make_vector_env(name_or_path, num_envs: int, frame_stack: int = FRAME_STACK,
         venv = gymnasium.vector.SyncVectorEnv(fns)
     elif vectorization == "async":
         venv = gymnasium.vector.AsyncVectorEnv(fns, context="forkserver")
+    elif vectorization == "shared":
+        venv = SharedVectorEnv(fns)
     else:
-        raise ValueError(f"vectorization must be 'sync' or 'async', got {vectorization!r}")
+        raise ValueError(f"vectorization must be 'sync', 'async' or 'shared', got {vectorization!r}")
     return venv

@@ -30,6 +30,7 @@ from typing import Any, Callable
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.vector.utils import CloudpickleWrapper
 
 
 @dataclass
@@ -40,6 +41,7 @@ class SlotStep:
     truncated: bool
     final_obs: np.ndarray | None  # the episode's last observation when it ended, else None
     info: dict[str, Any]          # the step's info (the final step's info when it ended)
+    reset_info: dict[str, Any] | None = None  # the next episode's reset info when it ended
 
     @property
     def ended(self) -> bool:
@@ -64,9 +66,14 @@ class EnvSlots:
 
     workers = 0  # env worker processes: none, all envs step here
 
-    def reset(self, seeds: list[int]) -> np.ndarray:
+    def reset(self, seeds: list[int | None]) -> np.ndarray:
         """Reset every env with its own seed -> stacked observations (N, *obs_shape)."""
-        return np.stack([env.reset(seed=int(s))[0] for env, s in zip(self.envs, seeds)])
+        return self.reset_with_infos(seeds)[0]
+
+    def reset_with_infos(self, seeds: list[int | None]) -> tuple[np.ndarray, list[dict[str, Any]]]:
+        """``reset``, and each env's reset info; a seed of None leaves that env's generator as it is."""
+        results = [env.reset(seed=None if s is None else int(s)) for env, s in zip(self.envs, seeds)]
+        return np.stack([obs for obs, _ in results]), [info for _, info in results]
 
     def step_many(self, actions: dict[int, int]) -> dict[int, SlotStep]:
         """Step only the slots in ``actions`` (slot -> action); the others stay paused."""
@@ -76,8 +83,8 @@ class EnvSlots:
         obs, reward, terminated, truncated, info = self.envs[i].step(int(action))
         if not (terminated or truncated):
             return SlotStep(obs, float(reward), False, False, None, info)
-        next_obs, _ = self.envs[i].reset()
-        return SlotStep(next_obs, float(reward), bool(terminated), bool(truncated), obs, info)
+        next_obs, reset_info = self.envs[i].reset()
+        return SlotStep(next_obs, float(reward), bool(terminated), bool(truncated), obs, info, reset_info)
 
     def close(self) -> None:
         for env in self.envs:
@@ -123,7 +130,7 @@ def _worker(conn, env_fns, poll_seconds: float = 0.0) -> None:
         while True:
             command, data = _next_command(conn, poll_seconds)
             if command == "reset":
-                conn.send(("ok", slots.reset(data)))
+                conn.send(("ok", slots.reset_with_infos(data)))
             elif command == "step":
                 conn.send(("ok", slots.step_many(data)))
             elif command == "close":
@@ -164,7 +171,9 @@ class ProcessEnvSlots:
         self.conns, self.procs = [], []
         for block in self.blocks:
             parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_worker, args=(child, [env_fns[i] for i in block], poll_seconds),
+            # cloudpickled, as Gymnasium's AsyncVectorEnv sends them: env fns may be closures
+            fns = [CloudpickleWrapper(env_fns[i]) for i in block]
+            proc = ctx.Process(target=_worker, args=(child, fns, poll_seconds),
                                daemon=True)
             proc.start()
             child.close()
@@ -196,11 +205,15 @@ class ProcessEnvSlots:
             raise RuntimeError(f"an env worker failed:\n{payload}")
         return payload
 
-    def reset(self, seeds: list[int]) -> np.ndarray:
+    def reset(self, seeds: list[int | None]) -> np.ndarray:
+        return self.reset_with_infos(seeds)[0]
+
+    def reset_with_infos(self, seeds: list[int | None]) -> tuple[np.ndarray, list[dict[str, Any]]]:
         for conn, block in zip(self.conns, self.blocks):
             conn.send(("reset", [seeds[i] for i in block]))
-        here = self.local.reset([seeds[i] for i in self.local_block])
-        return np.concatenate([here] + [self._receive(conn) for conn in self.conns])
+        parts = [self.local.reset_with_infos([seeds[i] for i in self.local_block])]
+        parts += [self._receive(conn) for conn in self.conns]
+        return np.concatenate([obs for obs, _ in parts]), [info for _, infos in parts for info in infos]
 
     def step_many(self, actions: dict[int, int]) -> dict[int, SlotStep]:
         asked = []

@@ -14,7 +14,8 @@ evaluation workers get); all play the same start and actions as the single
 process, so the ratio is scaling alone. ``--vector``: one async vector env of N copies,
 stepped in lockstep as an RL learner steps it: every step waits for the
 slowest copy, and what a frame costs depends on the view, so lockstep loses
-what the per-step spread costs. The lockstep bound printed beside it is that
+what the per-step spread costs; the shared vector env of N (``make_vector_env(...,
+vectorization="shared")``) beside it steps a share in the main process. The lockstep bound printed beside it is that
 cost alone: N / E[max of N copies' step times], from step times measured one
 process at a time. ``--memory-steps N`` also samples one env's resident
 memory over N steps.
@@ -30,6 +31,7 @@ import mujoco
 import numpy as np
 
 from sipp_pomdp.arena.env import DECISION_PERIOD, FRAME_SKIP, MOVES, TURNS, ArenaEnv
+from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
 from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.envs import TASKS, make_env, make_vector_env, resolve_arena
@@ -77,8 +79,8 @@ def raw_rate(env, actions, start_state) -> float:
     return len(actions) / (time.perf_counter() - start)
 
 
-def _vector_rate(task: str, n: int, steps: int) -> float:
-    venv = make_vector_env(task, num_envs=n, vectorization="async")
+def _vector_rate(task: str, n: int, steps: int, vectorization: str = "async") -> float:
+    venv = make_vector_env(task, num_envs=n, vectorization=vectorization)
     venv.reset(seed=0)
     rng = np.random.default_rng(0)
     for _ in range(20):  # warm up the workers
@@ -199,13 +201,18 @@ def run(tasks=None, steps=1000, rounds=3, processes=(2,), seconds=8.0, vector=(2
             times = [_step_times(task, seed, vector_steps) for seed in range(max(vector))]
         for n in vector:
             rate = _vector_rate(task, n, vector_steps)
+            shared = _vector_rate(task, n, vector_steps, "shared")
             bound = lockstep_bound(times[:n])
             rows.append({"measure": "vector", "task": task, "envs": n, "steps_per_s": round(rate, 1),
                          "raw_mujoco_per_s": "", "ratio": round(rate / one, 3)})
+            rows.append({"measure": "shared_vector", "task": task, "envs": n, "steps_per_s": round(shared, 1),
+                         "raw_mujoco_per_s": "", "ratio": round(shared / one, 3)})
             rows.append({"measure": "lockstep_bound", "task": task, "envs": n, "steps_per_s": round(bound, 1),
                          "raw_mujoco_per_s": "", "ratio": round(bound / one, 3)})
             print(f"{f'async vector env of {n} (lockstep)':<34} {rate:>14.0f} {rate / one:>6.2f}"
                   f"   lockstep bound {bound:.0f}/s with a free core per copy")
+            print(f"{f'shared vector env of {n}':<34} {shared:>14.0f} {shared / one:>6.2f}"
+                  f"   {default_env_workers(n)} worker(s) + this process")
 
     if memory_steps:
         env = ArenaEnv(resolve_arena(tasks[0]))
