@@ -153,8 +153,10 @@ class ProcessEnvSlots:
     This process steps its own block between sending the workers their actions and reading
     their results, instead of sleeping while they step: on 2 cores, this process and one
     worker stepped 8 envs 1.5-1.7x as fast as this process alone, two workers with this
-    process waiting 1.1-1.3x (benchmarks/env_slots.py, issue 12). Workers poll for their
-    next command (``POLL_SECONDS``) while the processes fit the cores, else block at once.
+    process waiting 1.1-1.3x (benchmarks/env_slots.py, issue 12). While the processes fit
+    the cores, workers poll for their next command and this process for their results
+    (``POLL_SECONDS``) instead of sleeping at once: polling here took a shared vector env of
+    2 from 0.91x to 1.05x one process (of 4: 1.03x to 1.16x).
     """
 
     def __init__(self, env_fns: list[Callable[[], gym.Env]], workers: int, poll_seconds: float | None = None):
@@ -163,6 +165,7 @@ class ProcessEnvSlots:
         workers = max(1, min(workers, len(env_fns) - 1))
         if poll_seconds is None:
             poll_seconds = POLL_SECONDS if workers + 1 <= usable_cores() else 0.0
+        self.poll_seconds = poll_seconds
         bounds = np.linspace(0, len(env_fns), workers + 2).round().astype(int)
         self.local_block = range(bounds[0], bounds[1])
         self.blocks = [range(bounds[w], bounds[w + 1]) for w in range(1, workers + 1)]  # the workers'
@@ -196,7 +199,7 @@ class ProcessEnvSlots:
 
     def _receive(self, conn):
         try:
-            status, payload = conn.recv()
+            status, payload = _next_command(conn, self.poll_seconds)
         except EOFError:
             self.close()
             raise RuntimeError("an env worker process died (see its error above)") from None
