@@ -160,8 +160,8 @@ class PPO:
         self.envs = make_slots(env_fns, env_workers)  # env_workers > 0: envs step in worker processes too
         # The collection's forward gets the cores the env workers do not use: an OpenMP team's
         # idle threads spin for a while after each op, on the cores the workers then need. With
-        # one worker on 2 cores, a step of 8 envs took 9.9 ms after a 2-thread forward and 5.5 ms
-        # after a 1-thread one, whose forward is 0.5 ms slower (benchmarks/env_slots.py, issue 12).
+        # one worker on 2 cores, a step of 8 envs took 9.3-10.7 ms after a 2-thread forward and
+        # 5.1-7.6 ms after a 1-thread one, whose forward is 0.5 ms slower (benchmarks/env_slots.py).
         self.collect_threads = max(1, self.update_threads - self.envs.workers)
         self.num_envs = self.envs.num_envs
         self.obs_shape = tuple(self.envs.single_observation_space.shape)

@@ -152,8 +152,9 @@ class ProcessEnvSlots:
 
     This process steps its own block between sending the workers their actions and reading
     their results, instead of sleeping while they step: on 2 cores, this process and one
-    worker stepped 8 envs 1.5-1.7x as fast as this process alone, two workers with this
-    process waiting 1.1-1.3x (benchmarks/env_slots.py, issue 12). While the processes fit
+    worker stepped 8 envs 1.5-1.7x as fast as this process alone, this process and two
+    workers (more processes than cores) 1.1-1.2x, and two workers with this process waiting
+    1.2-1.3x (benchmarks/env_slots.py and the first design, issue 12). While the processes fit
     the cores, workers poll for their next command and this process for their results
     (``POLL_SECONDS``) instead of sleeping at once: polling here took a shared vector env of
     2 from 0.91x to 1.05x one process (of 4: 1.03x to 1.16x).
