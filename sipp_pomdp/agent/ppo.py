@@ -36,7 +36,7 @@ from sipp_pomdp.agent.config import AgentConfig
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
-from sipp_pomdp.agent.slots import make_slots
+from sipp_pomdp.agent.slots import make_slots, usable_cores
 from sipp_pomdp.agent.storage import RolloutStorage
 
 
@@ -56,10 +56,7 @@ def auto_threads() -> int:
     grants CPUs without pinning them (Ray; `sipp-pomdp sweep --backend ray`
     sets it to the CPUs a run asked for) says so that way.
     """
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):  # not Linux
-        cores = os.cpu_count() or 1
+    cores = usable_cores()
     asked = os.environ.get("OMP_NUM_THREADS", "").strip()
     if asked.isdigit() and int(asked) > 0:
         cores = min(cores, int(asked))

@@ -356,14 +356,17 @@ class ArenaEnv(gymnasium.Env):
         yaw = self.data.qpos[self.world.agent_qpos[3]]
         return (90.0 - math.degrees(yaw)) % 360.0
 
-    def goal_positions(self) -> np.ndarray:
-        """Positions (arena coordinates, base of the sphere) of the good goals not yet eaten."""
-        out = []
+    def _good_goals_left(self):
+        """(x, y, z) floats (arena coordinates, base of the sphere) of each good goal not yet eaten."""
+        xpos = self.data.xpos
         for k, g in enumerate(self.world.goals):
             if g.reward > 0 and not self._eaten[k]:
-                p = self.data.xpos[g.body]
-                out.append([p[0], p[2] - g.radius, p[1]])
-        return np.array(out, dtype=np.float64).reshape(-1, 3)
+                p = xpos[g.body]
+                yield float(p[0]), float(p[2]) - g.radius, float(p[1])
+
+    def goal_positions(self) -> np.ndarray:
+        """Positions (arena coordinates, base of the sphere) of the good goals not yet eaten."""
+        return np.array(list(self._good_goals_left()), dtype=np.float64).reshape(-1, 3)
 
     def _nearest_goal(self, agent: np.ndarray) -> np.ndarray:
         """The row of ``goal_positions()`` nearest ``agent`` (the first of equals), NaNs if none.
@@ -371,14 +374,11 @@ class ArenaEnv(gymnasium.Env):
         In plain floats: numpy's per-call cost on 3-vectors was a tenth of a step's own
         Python (issue 12); the squares add in numpy's order, so the choice is the same."""
         ax, ay, az = float(agent[0]), float(agent[1]), float(agent[2])
-        xpos, best, nearest = self.data.xpos, math.inf, None
-        for k, g in enumerate(self.world.goals):
-            if g.reward > 0 and not self._eaten[k]:
-                p = xpos[g.body]
-                x, y, z = float(p[0]), float(p[2]) - g.radius, float(p[1])
-                d = (x - ax) ** 2 + (y - ay) ** 2 + (z - az) ** 2
-                if d < best:
-                    best, nearest = d, (x, y, z)
+        best, nearest = math.inf, None
+        for x, y, z in self._good_goals_left():
+            d = (x - ax) ** 2 + (y - ay) ** 2 + (z - az) ** 2
+            if d < best:
+                best, nearest = d, (x, y, z)
         return np.array(nearest) if nearest is not None else np.full(3, np.nan)
 
     def _info(self, done: bool) -> dict:
