@@ -35,8 +35,6 @@ class SharedVectorEnv(gymnasium.vector.VectorEnv):
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}
 
     def __init__(self, env_fns: list[Callable[[], gymnasium.Env]], workers: int | None = None):
-        if not env_fns:
-            raise ValueError("need at least one env")
         self.slots = make_slots(env_fns, default_env_workers(len(env_fns)) if workers is None else workers)
         self.num_envs = self.slots.num_envs
         self.single_observation_space = self.slots.single_observation_space

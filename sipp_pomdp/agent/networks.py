@@ -94,9 +94,9 @@ class ActorCritic(nn.Module):
         """uint8 stacks (or ``arrange``'s output) -> the trunk's input in [0, 1]: float32, or
         bfloat16 under bf16, converted straight from uint8 (the values autocast would give
         from float32, one pass fewer: 0..255 are exact in bfloat16 and the scaling rounds once)."""
+        if arranged and tuple(obs.shape[1:]) != self.input_shape:  # (arrange checks stacks' shape)
+            raise ValueError(f"expected arranged observations of shape (B, {self.input_shape}), got {tuple(obs.shape)}")
         x = obs if arranged else self.arrange(obs)
-        if tuple(x.shape[1:]) != self.input_shape:
-            raise ValueError(f"expected arranged observations of shape (B, {self.input_shape}), got {tuple(x.shape)}")
         dtype = torch.bfloat16 if self.precision == "bf16" else torch.float32
         return x.to(dtype).mul_(1.0 / 255.0)
 

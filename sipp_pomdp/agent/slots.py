@@ -94,7 +94,7 @@ class EnvSlots:
 # How long a worker polls for its next command before it blocks, where it has a core of its
 # own: it covers the learner's forward pass between two steps. A process that sleeps between
 # steps steps 40-70% slower after it wakes on a small VM (benchmarks/vector_latency.py); polling
-# took 5-9% off a step of 8 envs here (benchmarks/env_slots.py, issue 12).
+# took 0-9% off a step of 8 envs here (benchmarks/env_slots.py, issue 12).
 POLL_SECONDS = 0.010
 
 
@@ -177,8 +177,7 @@ class ProcessEnvSlots:
             parent, child = ctx.Pipe()
             # cloudpickled, as Gymnasium's AsyncVectorEnv sends them: env fns may be closures
             fns = [CloudpickleWrapper(env_fns[i]) for i in block]
-            proc = ctx.Process(target=_worker, args=(child, fns, poll_seconds),
-                               daemon=True)
+            proc = ctx.Process(target=_worker, args=(child, fns, poll_seconds), daemon=True)
             proc.start()
             child.close()
             self.conns.append(parent)
