@@ -94,16 +94,25 @@ def test_frame_stack_pads_with_the_reset_frame():
 
 
 def test_buffer_survives_a_weights_only_checkpoint():
-    buffer = ImitationBuffer(capacity=2, threshold=0.0)
+    buffer = ImitationBuffer(capacity=2, threshold=0.0, ties="shortest")
     for tag, ret in [(1, 1.0), (2, 2.0), (3, 1.0)]:
-        buffer.add(_episode(ret, tag))
+        buffer.add(_episode(ret, tag), live_steps=100 * tag)
     blob = io.BytesIO()
     torch.save(buffer.state_dict(), blob)
     blob.seek(0)
     restored = ImitationBuffer(capacity=1, threshold=9.0)
     restored.load_state_dict(torch.load(blob, weights_only=True))
-    assert (restored.capacity, restored.threshold, restored.arrivals) == (2, 0.0, 3)
+    assert (restored.capacity, restored.threshold, restored.arrivals, restored.ties) == (2, 0.0, 3, "shortest")
     assert _tags(restored) == _tags(buffer) == [2, 3]
+    assert sorted(e.stored_at for e in restored.episodes) == [200, 300]
+    # a checkpoint from before ties and stored_at: the rule the run's config gives, ages from 0
+    old = buffer.state_dict()
+    del old["ties"]
+    for e in old["episodes"]:
+        del e["stored_at"]
+    from_old = ImitationBuffer(capacity=2, threshold=0.0, ties="newest")
+    from_old.load_state_dict(old)
+    assert from_old.ties == "newest" and [e.stored_at for e in from_old.episodes] == [0, 0]
     # arrival order survives, so ties keep resolving FIFO after a resume
     restored.add(_episode(2.0, tag=4))
     assert _tags(restored) == [2, 4]
@@ -120,10 +129,33 @@ def test_ten_paper_episodes_fit_in_about_250_mb():
     assert buffer.nbytes < 250e6
 
 
-def test_among_equal_returns_the_shorter_episode_wins():
+def test_ties_newest_keeps_the_last_successes_of_equal_return_whatever_their_lengths():
+    """The paper's FIFO (the default): fed 2,000 successes of 200-800 steps, the buffer holds the
+    last 10 (the shortest-wins rule kept the 10 shortest ever seen, admitted early)."""
+    buffer = ImitationBuffer(capacity=10, threshold=0.0)
+    assert buffer.ties == "newest"
+    lengths = np.random.default_rng(0).integers(200, 801, size=2000)
+    admitted = [buffer.add(_episode(1.0, tag=k % 256, length=int(n)), live_steps=k) for k, n in enumerate(lengths)]
+    assert all(admitted)
+    assert sorted(e.stored_at for e in buffer.episodes) == list(range(1990, 2000))
+    assert sorted(len(e) for e in buffer.episodes) == sorted(lengths[-10:].tolist())
+    assert buffer.mean_length() == pytest.approx(float(np.mean(lengths[-10:])))
+    assert buffer.mean_age(2000) == pytest.approx(np.mean(np.arange(1, 11)))
+    assert not buffer.add(_episode(0.5, length=10))  # a lower return is still refused
+
+
+def test_ties_shortest_keeps_the_shortest_successes_ablation():
+    buffer = ImitationBuffer(capacity=10, threshold=0.0, ties="shortest")
+    lengths = np.random.default_rng(0).integers(200, 801, size=2000)
+    for k, n in enumerate(lengths):
+        buffer.add(_episode(1.0, length=int(n)), live_steps=k)
+    assert sorted(len(e) for e in buffer.episodes) == sorted(lengths)[:10]
+
+
+def test_among_equal_returns_the_shorter_episode_wins_with_ties_shortest():
     """With binary rewards every success ties: a 900-step meander must not push out a 60-step
     success, and a shorter success evicts the longest one."""
-    buffer = ImitationBuffer(capacity=2, threshold=0.0)
+    buffer = ImitationBuffer(capacity=2, threshold=0.0, ties="shortest")
     assert buffer.add(_episode(1.0, tag=1, length=60))
     assert buffer.add(_episode(1.0, tag=2, length=100))
     assert not buffer.add(_episode(1.0, tag=3, length=900))  # longer than every stored success

@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from sipp_pomdp.run import report
+from sipp_pomdp.run.config import resolve_config
 
 
 def main(argv):
@@ -241,3 +242,33 @@ def test_confidence_intervals_do_not_depend_on_numpy_global_state():
         found.append(iqm_confidence_interval(x))
         assert (np.random.get_state()[1] == before).all()
     assert found[0] == found[1]
+
+
+def test_report_says_which_code_and_replay_rules_trained_each_group(tmp_path):
+    """A table must not mix the cut-episode REPLAY (draw=segment, up to f8bbfa1) with
+    the whole one: final.md and runs.csv name each group's commits and replay.draw / replay.ties."""
+    from sipp_pomdp.run import provenance
+
+    steps = [500, 1000]
+    whole = make_run(tmp_path / "runs", "whole", "goal", "sipp_replay", 0, steps, [0.5, 1.0])
+    cut = make_run(tmp_path / "runs", "cut", "goal", "sipp_replay", 1, steps, [0.5, 1.0])
+    make_run(tmp_path / "runs", "base", "goal", "ppo", 0, steps, [0.5, 1.0])
+    replay = resolve_config("sipp_replay", "arena", "goal", 0)["agent"]["replay"]
+    for run, change in ((whole, {}), (cut, {"draw": "segment"})):
+        config = yaml.safe_load((run / "config.yaml").read_text())
+        config["agent"]["replay"] = {**replay, **change}
+        if change:
+            del config["agent"]["replay"]["ties"]  # the segment draw's runs predate ties
+        (run / "config.yaml").write_text(yaml.safe_dump(config))
+    provenance.record(whole, 0, 0)
+    commit = provenance.code_version()
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    md = (out / "final.md").read_text()
+    line = next(x for x in md.splitlines() if x.startswith("- goal / sipp_replay:"))
+    assert "draw=episode, ties=newest; draw=segment, ties=shortest **(mixed REPLAY rules)**" in line
+    assert (commit["commit"][:7] if commit["commit"] else "v") in line
+    assert "- goal / ppo: commit unknown (no provenance.yaml); replay off" in md
+    rows = {r["run_dir"].split("/")[-1]: r for r in read_csv(out / "runs.csv")}
+    assert rows["cut"]["replay"] == "draw=segment, ties=shortest" and rows["cut"]["commits"] == ""
+    assert rows["whole"]["replay"] == "draw=episode, ties=newest" and rows["whole"]["commits"]

@@ -15,7 +15,7 @@ import torch
 import yaml
 
 from sipp_pomdp.agent import load_policy
-from sipp_pomdp.agent.config import ConfigError
+from sipp_pomdp.agent.config import LAST_SEGMENT_COMMIT, ConfigError
 from sipp_pomdp.run.config import available_presets, presets_dir, resolve_config
 from sipp_pomdp.run.rundir import BASE_COLUMNS
 
@@ -53,8 +53,12 @@ def test_short_train_on_goal_writes_every_artifact(short_run):
     rows = _rows(short_run)
     assert [int(r["live_steps"]) for r in rows] == [128, 256]
     assert set(BASE_COLUMNS) <= set(rows[0])
-    for key in ("loss", "policy_loss", "value_loss", "entropy", "sps", "replay_fraction", "buffer_size"):
+    for key in ("loss", "policy_loss", "value_loss", "entropy", "sps", "replay_fraction", "buffer_size",
+                "replays_completed"):
         assert float(rows[-1][key]) == float(rows[-1][key])  # a number, not empty
+    for row in rows:  # REPLAY's diagnostics: empty exactly when there is nothing to average
+        assert (row["buffer_mean_length"] == "") == (row["buffer_mean_age"] == "") == (int(row["buffer_size"]) == 0)
+        assert (row["replay_reward_per_episode"] == "") == (int(row["replays_completed"]) == 0)
     assert list((short_run / "tb").glob("events.out.tfevents.*"))
     assert (short_run / "videos").is_dir()
     steps = sorted(p.name for p in (short_run / "checkpoints").glob("step_*.pt"))
@@ -168,24 +172,63 @@ def test_resume_with_more_steps_trains_the_run_longer(tmp_path):
     assert first["live_steps"] == 128  # the old budget's final model is still there
 
 
-def test_a_run_from_before_replay_draw_resumes_with_the_episode_draw(tmp_path):
-    """Run directories written before replay.draw existed hold no such field, in config.yaml nor
-    in the checkpoint: they resume (with the episode draw they were trained with)."""
-    run_dir = tmp_path / "old"
-    result = _train(*TINY, "--agent", "sipp_replay", "--steps", "128", "--run-dir", str(run_dir))
-    assert result.returncode == 0, result.stderr
+def _rewrite_run(run_dir: Path, change_config, change_state=None) -> None:
+    """Edit a run's config.yaml and latest.pt as an older version would have written them."""
     config = yaml.safe_load((run_dir / "config.yaml").read_text())
-    del config["agent"]["replay"]["draw"]
+    change_config(config)
     (run_dir / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
     latest = run_dir / "checkpoints" / "latest.pt"
     state = torch.load(latest, weights_only=True)
-    del state["config"]["agent"]["replay"]["draw"]
-    assert "buffer" in state["ppo"]
+    change_config(state["config"])
+    if change_state is not None:
+        change_state(state["ppo"])
     torch.save(state, latest)
+
+
+def test_a_run_from_before_replay_draw_resumes_with_the_episode_draw(tmp_path):
+    """Run directories written before replay.draw existed hold no draw nor ties, in config.yaml nor
+    in the checkpoint, whose REPLAY state is the buffer alone: they resume, with the episode draw
+    and the newest-wins ties they were trained with."""
+    run_dir = tmp_path / "old"
+    result = _train(*TINY, "--agent", "sipp_replay", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+
+    def drop_fields(config):
+        for key in ("draw", "ties"):
+            del config["agent"]["replay"][key]
+
+    def old_state(ppo_state):
+        buffer = ppo_state.pop("replay")["buffer"]
+        del buffer["ties"]
+        for episode in buffer["episodes"]:
+            del episode["stored_at"]
+        ppo_state["buffer"] = buffer
+
+    _rewrite_run(run_dir, drop_fields, old_state)
     result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
     assert result.returncode == 0, result.stderr
     assert [int(r["live_steps"]) for r in _rows(run_dir)] == [128, 256]
     assert "draw" not in yaml.safe_load((run_dir / "config.yaml").read_text())["agent"]["replay"]
+    state = torch.load(run_dir / "checkpoints" / "latest.pt", weights_only=True)
+    assert state["ppo"]["replay"]["buffer"]["ties"] == "newest"
+
+
+def test_a_run_of_the_removed_segment_draw_is_refused_in_one_line(tmp_path):
+    run_dir = tmp_path / "segment"
+    result = _train(*TINY, "--agent", "sipp_replay", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+
+    def segment(config):
+        config["agent"]["replay"]["draw"] = "segment"
+        del config["agent"]["replay"]["ties"]
+
+    _rewrite_run(run_dir, segment)
+    before = (run_dir / "metrics.csv").read_text()
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 2
+    message = result.stderr.strip().splitlines()
+    assert len(message) == 1 and "'segment' was removed" in message[0] and LAST_SEGMENT_COMMIT in message[0]
+    assert (run_dir / "metrics.csv").read_text() == before
 
 
 def test_resume_refuses_a_new_budget_when_the_learning_rate_anneals(tmp_path):

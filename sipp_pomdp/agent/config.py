@@ -15,6 +15,11 @@ import typing
 from dataclasses import dataclass
 from typing import ClassVar
 
+#: the imitation buffer's rules for equal returns (replay.ties; sipp_pomdp.agent.imitation)
+TIES = ("newest", "shortest")
+#: the last commit whose REPLAY had the segment draw (replay.draw: segment), which can resume such runs
+LAST_SEGMENT_COMMIT = "f8bbfa1"
+
 
 class ConfigError(ValueError):
     """A preset, override or --set that cannot be used; the message says why."""
@@ -110,17 +115,29 @@ class PPOConfig(Section):
 class ReplayConfig(Section):
     """SIPP's REPLAY strategy (DESIGN.md; sipp_pomdp.agent.replay)."""
 
-    LEGACY: ClassVar[dict] = {"draw": "episode"}  # runs from before replay.draw used the episode draw
+    # Runs from before replay.draw used the episode draw, and the buffer that kept the newer of two
+    # equal returns; runs that have draw but not ties (commits caf62e5..f8bbfa1) kept the shorter.
+    LEGACY: ClassVar[dict] = {"draw": "episode", "ties": "newest"}
+
+    @classmethod
+    def from_dict(cls, values: dict, where: str | None = None):
+        if "draw" in values and "ties" not in values:
+            values = {**values, "ties": "shortest"}
+        return super().from_dict(values, where)
 
     enabled: bool = False
     """keep the best episodes and replay them; off = plain PPO, no imitation buffer"""
     buffer_size: int = 10
-    """L: episodes kept, the highest returns so far (paper)"""
+    """L: episodes kept, "the top L number of rewarding trajectories seen so far" (paper, Section 4.2)"""
     prob: float = 0.3
-    """epsilon: chance that a slot replays, per rollout segment (or per episode: draw) (paper)"""
-    draw: str = "segment"
-    """segment: a slot replays its whole n_steps segment, so about prob of the data is replayed (Algorithm 2,
-    ours with vector envs); episode: draw at each episode boundary (ablation)"""
+    """epsilon: at each of a slot's episode boundaries, the chance that it replays a stored episode
+    instead of going on live (paper, Section 5.1)"""
+    draw: str = "episode"
+    """episode, the only draw: a replay is one whole stored episode, drawn at an episode boundary (paper,
+    Section 4.2 and Algorithm 2; PPO+D). 'segment' (a per-rollout draw that cut replays at n_steps) is gone"""
+    ties: str = "newest"
+    """among equal returns: newest replaces the oldest, the paper's FIFO (Section 4.2); shortest keeps the
+    shorter episode (ablation: the buffer then freezes on the shortest successes)"""
     threshold: float = 0.0
     """an episode must have a return above this to be stored (paper)"""
     logp: str = "current"
@@ -181,12 +198,18 @@ def validate_agent(agent: dict, num_envs: int) -> None:
     replay = agent["replay"]
     if not 0.0 <= replay["prob"] < 1.0:
         raise ConfigError(f"replay.prob must be in [0, 1), got {replay['prob']}: it is the chance that a slot "
-                          "replays (a rollout segment, or an episode with replay.draw=episode), and replayed steps "
-                          "are not live steps, so at 1 no slot acts live once the buffer holds an episode and "
-                          "total_steps is never reached")
+                          "replays a stored episode at its episode boundaries, and replayed steps are not live "
+                          "steps, so at 1 no slot acts live once the buffer holds an episode and total_steps is "
+                          "never reached")
     draw = replay.get("draw", "episode")  # a run from before replay.draw used the episode draw
-    if draw not in ("segment", "episode"):
-        raise ConfigError(f"replay.draw must be 'segment' or 'episode', got {draw!r}")
+    if draw == "segment":
+        raise ConfigError(f"replay.draw 'segment' was removed: it cut every replay at n_steps, so a success longer "
+                          f"than a rollout was never replayed with its reward; commit {LAST_SEGMENT_COMMIT} is the "
+                          "last that can resume such a run")
+    if draw != "episode":
+        raise ConfigError(f"replay.draw must be 'episode', got {draw!r}")
+    if replay.get("ties", "newest") not in TIES:
+        raise ConfigError(f"replay.ties must be one of {', '.join(TIES)}, got {replay['ties']!r}")
     if replay["logp"] not in ("current", "zero"):
         raise ConfigError(f"replay.logp must be 'current' or 'zero', got {replay['logp']!r}")
     if replay["buffer_size"] < 1:

@@ -16,6 +16,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 import torch
 
+from sipp_pomdp.agent.config import TIES
+
 
 @dataclass
 class Episode:
@@ -26,6 +28,7 @@ class Episode:
     rewards: np.ndarray   # (T,) float32, raw extrinsic rewards
     terminated: bool      # False: cut by the time limit, so playback bootstraps from obs_T
     arrival: int = 0      # order of arrival in the buffer (ties go to the newer)
+    stored_at: int = 0    # the learner's live steps when the buffer stored it (its age is counted from here)
 
     def __len__(self) -> int:
         return len(self.actions)
@@ -48,32 +51,42 @@ def frame_stack(frames: np.ndarray, t: int, stack_size: int) -> np.ndarray:
 class ImitationBuffer:
     """The L highest-return episodes seen so far whose return exceeds ``threshold``.
 
-    Among equal returns the shorter episode ranks higher (with binary rewards
-    every success ties, and a short success is the better demonstration), and
-    among equal return and length the newer. A full buffer admits an episode
-    that ranks at least as high as its lowest-ranked one and evicts that one,
-    so with a binary reward and equal lengths it is a FIFO queue of the last
-    L successes.
+    ``ties`` says which of two episodes of equal return ranks higher:
+
+    - ``newest`` (the paper): the newer. The paper's buffer keeps "the top L
+      number of rewarding trajectories seen so far" and its update "resembles
+      the first-in first-out (FIFO) queuing mechanism" (Section 4.2): with
+      binary rewards every success ties, so the buffer holds the last L
+      successes and follows the improving policy.
+    - ``shortest`` (an ablation; this suite's rule before it was corrected):
+      the shorter, then the newer. A full buffer then admits only successes
+      at least as short as its longest one, and froze on lucky near-goal
+      starts (DESIGN.md).
+
+    A full buffer admits an episode that ranks at least as high as its
+    lowest-ranked one and evicts that one.
     """
 
-    def __init__(self, capacity: int, threshold: float):
+    def __init__(self, capacity: int, threshold: float, ties: str = "newest"):
         if capacity < 1:
             raise ValueError(f"imitation buffer capacity must be >= 1, got {capacity}")
+        if ties not in TIES:
+            raise ValueError(f"imitation buffer ties must be one of {', '.join(TIES)}, got {ties!r}")
         self.capacity = int(capacity)
         self.threshold = float(threshold)
+        self.ties = ties
         self.episodes: list[Episode] = []
         self.arrivals = 0
 
     def __len__(self) -> int:
         return len(self.episodes)
 
-    @staticmethod
-    def _rank(episode: Episode) -> tuple[float, int]:
-        """Higher is better: the return, then the shorter (arrival breaks the remaining ties)."""
-        return episode.ret, -len(episode)
+    def _rank(self, episode: Episode) -> tuple[float, int]:
+        """Higher is better: the return, then (``shortest``) the shorter; arrival breaks what is left."""
+        return episode.ret, (-len(episode) if self.ties == "shortest" else 0)
 
-    def add(self, episode: Episode) -> bool:
-        """Offer a finished episode; True if it was stored.
+    def add(self, episode: Episode, live_steps: int = 0) -> bool:
+        """Offer a finished episode (``live_steps``: the learner's count now, for its age); True if stored.
 
         A stored episode whose frames are a view (a recorder's reused array)
         is stored with a copy of them, so the recorder may overwrite its own."""
@@ -88,6 +101,7 @@ class ImitationBuffer:
         if episode.frames.base is not None:
             episode = replace(episode, frames=episode.frames.copy())
         episode.arrival = self.arrivals
+        episode.stored_at = int(live_steps)
         self.arrivals += 1
         self.episodes.append(episode)
         return True
@@ -101,6 +115,14 @@ class ImitationBuffer:
     def returns(self) -> list[float]:
         return [e.ret for e in self.episodes]
 
+    def mean_length(self) -> float | None:
+        """Mean length in steps of the stored episodes; None when empty."""
+        return float(np.mean([len(e) for e in self.episodes])) if self.episodes else None
+
+    def mean_age(self, live_steps: int) -> float | None:
+        """Mean age of the stored episodes in live steps (now minus when each was stored); None when empty."""
+        return float(np.mean([live_steps - e.stored_at for e in self.episodes])) if self.episodes else None
+
     @property
     def nbytes(self) -> int:
         return sum(e.frames.nbytes + e.actions.nbytes + e.rewards.nbytes for e in self.episodes)
@@ -110,23 +132,32 @@ class ImitationBuffer:
         return {
             "capacity": self.capacity,
             "threshold": self.threshold,
+            "ties": self.ties,
             "arrivals": self.arrivals,
-            "episodes": [
-                {"frames": torch.from_numpy(e.frames), "actions": torch.from_numpy(e.actions),
-                 "rewards": torch.from_numpy(e.rewards), "terminated": bool(e.terminated), "arrival": e.arrival}
-                for e in self.episodes
-            ],
+            "episodes": [episode_state(e) for e in self.episodes],
         }
 
     def load_state_dict(self, state: dict) -> None:
+        """A checkpoint from before ``ties`` existed keeps the rule this buffer was built with
+        (the run config's, which knows the rule that run trained with)."""
         self.capacity = int(state["capacity"])
         self.threshold = float(state["threshold"])
+        self.ties = state.get("ties", self.ties)
         self.arrivals = int(state["arrivals"])
-        self.episodes = [
-            Episode(frames=e["frames"].numpy(), actions=e["actions"].numpy(), rewards=e["rewards"].numpy(),
-                    terminated=bool(e["terminated"]), arrival=int(e["arrival"]))
-            for e in state["episodes"]
-        ]
+        self.episodes = [episode_from_state(e) for e in state["episodes"]]
+
+
+def episode_state(e: Episode) -> dict:
+    """An episode as tensors and plain Python (loadable with weights_only=True)."""
+    return {"frames": torch.from_numpy(e.frames), "actions": torch.from_numpy(e.actions),
+            "rewards": torch.from_numpy(e.rewards), "terminated": bool(e.terminated), "arrival": e.arrival,
+            "stored_at": e.stored_at}
+
+
+def episode_from_state(e: dict) -> Episode:
+    """``episode_state``'s inverse; a checkpoint from before ``stored_at`` ages its episodes from step 0."""
+    return Episode(frames=e["frames"].numpy(), actions=e["actions"].numpy(), rewards=e["rewards"].numpy(),
+                   terminated=bool(e["terminated"]), arrival=int(e["arrival"]), stored_at=int(e.get("stored_at", 0)))
 
 
 class EpisodeRecorder:
@@ -182,12 +213,14 @@ class EpisodeRecorder:
 
 class Playback:
     """An env slot playing back a stored episode: the replay's observation,
-    the stored action and reward, step by step."""
+    the stored action and reward, step by step. ``reward`` sums the raw stored
+    rewards played so far (what a whole replay must add up to)."""
 
-    def __init__(self, episode: Episode, stack_size: int):
+    def __init__(self, episode: Episode, stack_size: int, t: int = 0, reward: float = 0.0):
         self.episode = episode
         self.stack_size = stack_size
-        self.t = 0
+        self.t = t
+        self.reward = reward
 
     def obs(self) -> np.ndarray:
         return self.episode.stack(self.t, self.stack_size)
@@ -198,6 +231,7 @@ class Playback:
     def step(self) -> tuple[float, bool, bool, np.ndarray | None]:
         """Advance one step -> (reward, ended, truncated, final obs if ended else None)."""
         reward = float(self.episode.rewards[self.t])
+        self.reward += reward
         self.t += 1
         if self.t < len(self.episode):
             return reward, False, False, None

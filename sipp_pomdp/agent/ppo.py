@@ -13,12 +13,13 @@ Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
    normalisation and gradient-norm clipping.
 
 REPLAY (SIPP, "Match or Replay"; DESIGN.md) lives in replay.py behind one
-object: by default, for each slot and rollout, with probability
-``replay.prob`` the slot's segment is played back from the imitation buffer
-while its live env stays paused (see slots.py); ``collect`` only asks it
-which slots replay and what they observe and do, and tells it what the live
-envs did. Replayed steps are not interactions: they are counted apart from
-``live_steps``, the budget and every x-axis.
+object: at each of a slot's episode boundaries, with probability
+``replay.prob`` the slot plays one whole stored episode from the imitation
+buffer (across rollouts if it is longer) while its live env stays paused
+(see slots.py); ``collect`` only asks it which slots replay and what they
+observe and do, and tells it what the live envs did. Replayed steps are not
+interactions: they are counted apart from ``live_steps``, the budget and
+every x-axis.
 """
 
 from __future__ import annotations
@@ -195,7 +196,8 @@ class PPO:
         self.episodes = 0         # finished live episodes
         self.iteration = 0
 
-        # per-slot state (not checkpointed: a resumed run starts fresh episodes)
+        # per-slot state (not checkpointed: a resumed run starts fresh live episodes; a replay in
+        # progress is REPLAY's and is checkpointed with it)
         self.live_obs: np.ndarray | None = None
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
@@ -268,8 +270,6 @@ class PPO:
         finished = []  # live episodes that ended in this rollout
         live_before, replayed_before = self.live_steps, self.replayed_steps
         replay_logp, replay_match = 0.0, 0  # how well the policy already imitates the replayed actions
-        if self.replay is not None:
-            self.replay.begin_rollout()
         for t in range(s.n_steps):
             replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
@@ -334,9 +334,11 @@ class PPO:
         if self.rnd is not None:
             stats["intrinsic_reward"] = self._intrinsic_rewards()
         replayed = self.replayed_steps - replayed_before
+        completed, completed_reward = self.replay.take_completed() if self.replay is not None else (0, 0.0)
         stats.update(live_steps=self.live_steps - live_before, replayed_steps=replayed,
                      replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished,
-                     replay_logp_sum=replay_logp, replay_match_sum=replay_match)
+                     replay_logp_sum=replay_logp, replay_match_sum=replay_match,
+                     replays_completed=completed, replay_reward_sum=completed_reward)
         return stats
 
     def _finish_live_episode(self, i: int, step) -> dict:
@@ -349,7 +351,7 @@ class PPO:
         self.episode_return[i] = 0.0
         self.episode_length[i] = 0
         if self.replay is not None:
-            self.replay.episode_ended(i, step.terminated, step.obs)
+            self.replay.episode_ended(i, step.terminated, step.obs, self.live_steps)
         return episode
 
     def _intrinsic_rewards(self) -> float:
@@ -437,8 +439,8 @@ class PPO:
             "numpy_rng": self.rng.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
         }
-        if self.buffer is not None:
-            state["buffer"] = self.buffer.state_dict()
+        if self.replay is not None:
+            state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
         if self.rnd is not None:
             state["rnd"] = self.rnd.state_dict()
             normalizer = self.reward_normalizer.state_dict()
@@ -453,8 +455,8 @@ class PPO:
             setattr(self, key, int(value))
         self.rng.bit_generator.state = state["numpy_rng"]
         torch.set_rng_state(state["torch_rng"])
-        if self.buffer is not None:
-            self.buffer.load_state_dict(state["buffer"])
+        if self.replay is not None:  # a checkpoint from before replays were saved has the buffer alone
+            self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
         if self.rnd is not None:
             self.rnd.load_state_dict(state["rnd"])
             normalizer = dict(state["reward_normalizer"])

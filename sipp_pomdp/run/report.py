@@ -55,6 +55,8 @@ import yaml
 
 from sipp_pomdp.atari import game_name
 from sipp_pomdp.files import atomic_path, atomic_write
+from sipp_pomdp.agent.config import ConfigError, ReplayConfig
+from sipp_pomdp.run import provenance
 from sipp_pomdp.run.config import ENV_KINDS
 
 # Order of the paper's five tasks; other envs follow alphabetically.
@@ -96,6 +98,8 @@ class Run:
     values: np.ndarray  # the metric on those rows
     weights: np.ndarray  # episodes finished in those rows (1 where unknown)
     last_step: int  # last logged live step, whatever the metric
+    commits: tuple[str, ...] = ()  # the code that trained it (provenance.yaml), oldest first
+    replay: str = "off"  # REPLAY's rules as trained: "off", or "draw=..., ties=..."
 
 
 @dataclass
@@ -217,7 +221,34 @@ def load_run(path: str | Path) -> Run:
         values=values[keep][order],
         weights=weights[keep][order],
         last_step=int(np.nanmax(all_steps)),
+        commits=tuple(provenance.read_commits(path)),
+        replay=replay_rules(agent),
     )
+
+
+def replay_rules(agent: dict) -> str:
+    """REPLAY's draw and ties as the run trained with them (a config from before a field says
+    which rule it used: sipp_pomdp.agent.config.ReplayConfig), or "off"."""
+    replay = agent.get("replay") or {}
+    if not replay.get("enabled"):
+        return "off"
+    try:
+        typed = ReplayConfig.from_dict(replay)
+    except ConfigError:
+        return f"draw={replay.get('draw', '?')}, ties={replay.get('ties', '?')}"
+    return f"draw={typed.draw}, ties={typed.ties}"
+
+
+def trained_with_markdown(groups: dict[tuple[str, str], list[Run]]) -> str:
+    """Per group: the commits and REPLAY rules it was trained with, so that a table cannot
+    silently mix the cut-episode REPLAY (draw=segment) with the whole one."""
+    lines = ["", "Trained with:", ""]
+    for (task, agent), runs in groups.items():
+        commits = list(dict.fromkeys(c for r in runs for c in r.commits)) or ["unknown (no provenance.yaml)"]
+        rules = sorted({r.replay for r in runs})
+        mixed = " **(mixed REPLAY rules)**" if len(rules) > 1 else ""
+        lines.append(f"- {task} / {agent}: commit {', '.join(commits)}; replay {'; '.join(rules)}{mixed}")
+    return "\n".join(lines) + "\n"
 
 
 def _episode_weights(rows: list[dict], columns: list[str]) -> np.ndarray:
@@ -500,9 +531,10 @@ def final_table_csv(summaries: list[Summary], final_fraction: float) -> str:
 
 
 def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: float) -> str:
-    header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir"]
+    header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir", "commits", "replay"]
     rows = [
-        [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step, str(r.path)]
+        [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step, str(r.path),
+         ";".join(r.commits), r.replay]
         for runs in groups.values()
         for r in runs
     ]
@@ -660,7 +692,8 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     written = plot_curves(groups, out / "curves", smooth_window, grid_points)
     written += plot_performance_profiles(summaries, out / "profiles")
     outputs = [
-        ("final.md", final_table_markdown(summaries, final_fraction) + improvements_markdown(found)),
+        ("final.md", final_table_markdown(summaries, final_fraction) + improvements_markdown(found)
+         + trained_with_markdown(groups)),
         ("final.csv", final_table_csv(summaries, final_fraction)),
         ("runs.csv", runs_table_csv(groups, final_fraction)),
     ]

@@ -26,8 +26,12 @@ BASE_COLUMNS = [
     "live_steps", "replayed_steps", "iteration", "episodes", "new_episodes", "success_rate", "episode_return",
     "episode_length", "sps", "replay_fraction", "buffer_size", "buffer_min_return", "lr", "loss", "policy_loss",
     "value_loss", "entropy", "approx_kl", "clip_fraction", "grad_norm", "explained_variance", "wall_time",
-    "replay_logp", "replay_match",
+    "replay_logp", "replay_match", "replays_completed", "replay_reward_per_episode", "buffer_mean_length",
+    "buffer_mean_age",
 ]
+#: the column that keys metrics.csv's rows: a rollout whose every slot replays adds no live steps,
+#: so two rows may share live_steps, never an iteration
+KEY_COLUMN = "iteration"
 RND_COLUMNS = ["intrinsic_reward", "value_loss_int", "rnd_loss"]
 
 class RunDirError(RuntimeError):
@@ -122,9 +126,11 @@ def write_protocol_if_missing(run_dir: Path, config: dict, live_steps: int) -> N
     atomic_write(run_dir / "protocol.yaml", header + yaml.safe_dump(record, sort_keys=False))
 
 
-def truncate_metrics(path: Path, columns: list[str], live_steps: int) -> None:
-    """Keep the complete rows up to the checkpoint's live step; drop the rest
-    (rows written after the checkpoint, or one cut short by a kill).
+def truncate_metrics(path: Path, columns: list[str], iteration: int) -> None:
+    """Keep the complete rows up to the checkpoint's iteration; drop the rest
+    (rows written after the checkpoint, or one cut short by a kill). Rows are
+    keyed by ``iteration``, not live steps: rollouts that only replay add
+    none, so rows after the checkpoint may repeat its live step.
 
     A file written by an older version, whose columns are a subset of today's,
     is carried over column by column (the new columns empty in its old rows),
@@ -134,13 +140,14 @@ def truncate_metrics(path: Path, columns: list[str], live_steps: int) -> None:
         with open(path, newline="") as f:
             reader = csv.reader(f)
             header = next(reader, None) or columns
-            if not set(header) <= set(columns) or header[0] != columns[0]:
+            if not set(header) <= set(columns) or header[0] != columns[0] or KEY_COLUMN not in header:
                 raise RunDirError(f"{path} has columns {header}, expected {columns}")
+            key = header.index(KEY_COLUMN)
             for row in reader:
                 if len(row) != len(header):
                     continue
                 try:
-                    if int(row[0]) <= live_steps:
+                    if int(row[key]) <= iteration:
                         by_name = dict(zip(header, row))
                         rows.append([by_name.get(c, "") for c in columns])
                 except ValueError:

@@ -1,9 +1,10 @@
 """`sipp-pomdp train`: a preset and an env -> a run directory.
 
     RUN/config.yaml            the fully resolved config
+    RUN/provenance.yaml        the commit of the code, at every start and resume
     RUN/protocol.yaml          Atari only: the ALE protocol, backend and versions (provenance;
                                kept apart from config.yaml, which --resume compares)
-    RUN/metrics.csv            one row per logging interval (x-axis: live_steps)
+    RUN/metrics.csv            one row per logging interval, keyed by iteration (x-axis: live_steps)
     RUN/tb/                    TensorBoard events of the same numbers
     RUN/checkpoints/step_*.pt  the network every train.checkpoint_every live steps
     RUN/checkpoints/latest.pt  the full training state of the newest checkpoint
@@ -15,7 +16,7 @@ A run killed at any moment (even SIGKILL) continues with --resume RUN: the
 training state comes back from latest.pt, rows of metrics.csv (and
 TensorBoard events) written after it are dropped and written again, and the
 envs start fresh episodes from new seeds (an env's mid-episode state is not
-saved). `--resume RUN --steps N` gives the run a new budget (train longer)
+saved); a replay in progress continues from its stored step. `--resume RUN --steps N` gives the run a new budget (train longer)
 unless its learning rate anneals over the old one.
 """
 
@@ -34,7 +35,7 @@ from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.envs import resolve_arena
-from sipp_pomdp.run import rundir
+from sipp_pomdp.run import provenance, rundir
 from sipp_pomdp.run.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
@@ -135,9 +136,10 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         ppo.load_state_dict(state["ppo"])
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
+    provenance.record(run_dir, ppo.live_steps, ppo.iteration)
     columns = rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.rnd is not None else [])
     if state is not None or restart_in_place:
-        rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.live_steps if state is not None else -1)
+        rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.iteration if state is not None else -1)
     ppo.start(training_seeds(config["seed"], config["num_envs"], restarts), rnd_warm_up=state is None)
     log = rundir.MetricsLog(run_dir, columns, purge_after=ppo.live_steps if state is not None else None)
     if state is None:  # so that a run killed before its first periodic checkpoint can resume
@@ -151,7 +153,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
     finished, row = [], {}
     interval_start, interval_steps, interval_wall = time.perf_counter(), 0, 0.0
     replay_fractions = []
-    replayed = {"steps": 0, "logp": 0.0, "match": 0}  # this interval's replayed steps, for imitation diagnostics
+    replayed = {"steps": 0, "logp": 0.0, "match": 0, "completed": 0, "reward": 0.0}  # this interval's replays
     try:
         while ppo.live_steps < total:
             lr = ppo_cfg["lr"] * (max(0.0, 1.0 - ppo.live_steps / total) if ppo_cfg["anneal_lr"] else 1.0)
@@ -166,6 +168,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
             replayed["steps"] += rollout["replayed_steps"]
             replayed["logp"] += rollout["replay_logp_sum"]
             replayed["match"] += rollout["replay_match_sum"]
+            replayed["completed"] += rollout["replays_completed"]
+            replayed["reward"] += rollout["replay_reward_sum"]
             interval_steps += rollout["live_steps"]
             bar.update(min(ppo.live_steps, total) - bar.n)
             if ppo.iteration % tcfg["log_every"] and ppo.live_steps < total:
@@ -187,7 +191,14 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
                 # share of them it would have chosen greedily: is REPLAY being imitated?
                 "replay_logp": replayed["logp"] / replayed["steps"] if replayed["steps"] else None,
                 "replay_match": replayed["match"] / replayed["steps"] if replayed["steps"] else None,
+                # whole replays: the raw stored rewards of the replays completed in this interval, per replay
+                # (the mean stored return: 1.0 on the binary tasks; a replay cut short would show less)
+                "replays_completed": replayed["completed"],
+                "replay_reward_per_episode": (replayed["reward"] / replayed["completed"]
+                                              if replayed["completed"] else None),
                 "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
+                "buffer_mean_length": ppo.buffer.mean_length() if ppo.buffer is not None else None,
+                "buffer_mean_age": ppo.buffer.mean_age(ppo.live_steps) if ppo.buffer is not None else None,
                 "lr": lr, "wall_time": wall_time,
                 **{k: losses[k] for k in columns if k in losses},
             }
@@ -198,7 +209,7 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
                             else f"{row['success_rate']:.2f}",
                             buffer=f"{len(buffer_returns)}/{ppo.buffer.capacity}" if ppo.buffer is not None else "-")
             finished, replay_fractions, interval_steps = [], [], 0
-            replayed = {"steps": 0, "logp": 0.0, "match": 0}
+            replayed = {"steps": 0, "logp": 0.0, "match": 0, "completed": 0, "reward": 0.0}
             if ppo.live_steps >= next_checkpoint or ppo.live_steps >= total:
                 rundir.save_checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=True)
                 next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]

@@ -26,7 +26,8 @@ atari_rnd arena goal:
       enabled: false
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -71,7 +72,8 @@ atari_rnd arena goal_tunnel:
       enabled: false
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -116,7 +118,8 @@ atari_rnd arena my/goal_behind_wall.yaml:
       enabled: false
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -161,7 +164,8 @@ atari_rnd atari Gravitar:
       enabled: false
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -206,7 +210,8 @@ atari_rnd atari Pong:
       enabled: false
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -251,7 +256,8 @@ atari_rnd_sipp arena goal:
       enabled: true
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -296,7 +302,8 @@ atari_rnd_sipp arena goal_tunnel:
       enabled: true
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -341,7 +348,8 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       enabled: true
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -386,7 +394,8 @@ atari_rnd_sipp atari Gravitar:
       enabled: true
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -431,7 +440,8 @@ atari_rnd_sipp atari Pong:
       enabled: true
       buffer_size: 1
       prob: 0.1
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -482,7 +492,8 @@ ppo arena goal:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -533,7 +544,8 @@ ppo arena goal_tunnel:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -584,7 +596,8 @@ ppo arena my/goal_behind_wall.yaml:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -629,7 +642,8 @@ ppo atari Gravitar:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -674,7 +688,8 @@ ppo atari Pong:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -725,7 +740,8 @@ rnd arena goal:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -776,7 +792,8 @@ rnd arena goal_tunnel:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -827,7 +844,8 @@ rnd arena my/goal_behind_wall.yaml:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -872,7 +890,8 @@ rnd atari Gravitar:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -917,7 +936,8 @@ rnd atari Pong:
       enabled: false
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -968,7 +988,8 @@ rnd_sipp arena goal:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1019,7 +1040,8 @@ rnd_sipp arena goal_tunnel:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1070,7 +1092,8 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1115,7 +1138,8 @@ rnd_sipp atari Gravitar:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1160,7 +1184,8 @@ rnd_sipp atari Pong:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1211,7 +1236,8 @@ sipp_replay arena goal:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1262,7 +1288,8 @@ sipp_replay arena goal_tunnel:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1313,7 +1340,8 @@ sipp_replay arena my/goal_behind_wall.yaml:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1358,7 +1386,8 @@ sipp_replay atari Gravitar:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1403,7 +1432,8 @@ sipp_replay atari Pong:
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1454,7 +1484,8 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       enabled: false
       buffer_size: 10
       prob: 0.9
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1505,7 +1536,8 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       enabled: true
       buffer_size: 10
       prob: 0.3
-      draw: segment
+      draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
@@ -1551,6 +1583,7 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       buffer_size: 1
       prob: 0.1
       draw: episode
+      ties: newest
       threshold: 0.0
       logp: current
     rnd:
