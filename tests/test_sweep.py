@@ -213,9 +213,10 @@ def test_set_lists_expand_as_a_product_with_named_run_directories(tmp_path):
     grid.write_text("tasks: [goal]\nagents: [ppo]\nseeds: 2\nset:\n  ppo.lr: [1.0e-4, 3e-4]\n  ppo.epochs: 2\n"
                     "out: o\n")
     cells = load_grid(grid)
-    assert [c.name for c in cells] == ["goal-ppo-ppo.lr=0.0001-seed0", "goal-ppo-ppo.lr=0.0001-seed1",
-                                       "goal-ppo-ppo.lr=3e-4-seed0", "goal-ppo-ppo.lr=3e-4-seed1"]
-    assert [c.config["agent"]["ppo"]["lr"] for c in cells] == [1e-4, 1e-4, 3e-4, 3e-4]
+    # seeds vary slowest, so that a grid stopped part-way has compared every cell on its first seeds
+    assert [c.name for c in cells] == ["goal-ppo-ppo.lr=0.0001-seed0", "goal-ppo-ppo.lr=3e-4-seed0",
+                                       "goal-ppo-ppo.lr=0.0001-seed1", "goal-ppo-ppo.lr=3e-4-seed1"]
+    assert [c.config["agent"]["ppo"]["lr"] for c in cells] == [1e-4, 3e-4, 1e-4, 3e-4]
     assert all(c.config["agent"]["ppo"]["epochs"] == 2 and c.run_dir.parent == Path("o").resolve() for c in cells)
 
 
