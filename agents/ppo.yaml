@@ -8,5 +8,13 @@
 #   sipp-pomdp train --task goal --agent ppo --set ppo.lr=3e-4
 
 overrides:                # per-task changes, keyed by task, game or arena-file stem, applied over the above
+  # the budgets: the x-axes of the paper's Figure 9 (goal 300k, goal-behind-wall 1M, goal-tunnel
+  # 1M, goal-occluded-tunnel 2M = the default total_steps, goal-on-wall 1M live steps)
   goal:
-    total_steps: 1000000  # the easiest task: the paper's lower budget
+    total_steps: 300000
+  goal_behind_wall:
+    total_steps: 1000000
+  goal_tunnel:
+    total_steps: 1000000
+  goal_on_wall:
+    total_steps: 1000000

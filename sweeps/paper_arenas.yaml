@@ -1,6 +1,6 @@
 # The SIPP paper's Animal-AI experiment ("Match or Replay", Chaudhary, Behera,
 # Mondal): the five tasks, PPO and SIPP's REPLAY, five seeds, the paper's
-# budgets (goal 1M live steps, the others 2M; the presets' own values).
+# budgets (the x-axes of its Figure 9; the presets' own values).
 #   sipp-pomdp sweep paper_arenas                                   # all 50 runs
 #   sipp-pomdp sweep paper_arenas --steps 20000 --out runs/paper_arenas_20k   # a short try
 #   sipp-pomdp sweep paper_arenas --backend ray --address HEAD:6379 # on a cluster (shared out)
@@ -8,11 +8,11 @@
 tasks: [goal, goal_behind_wall, goal_tunnel, goal_occluded_tunnel, goal_on_wall]
 agents: [ppo, sipp_replay]
 seeds: [0, 1, 2, 3, 4]
-budget:                   # live env steps per run (paper: 1-2M)
-  goal: 1000000
-  goal_behind_wall: 2000000
-  goal_tunnel: 2000000
+budget:                   # live env steps per run: the x-axes of the paper's Figure 9
+  goal: 300000
+  goal_behind_wall: 1000000
+  goal_tunnel: 1000000
   goal_occluded_tunnel: 2000000
-  goal_on_wall: 2000000
+  goal_on_wall: 1000000
 num_envs: 8               # the presets' value
 out: runs/paper_arenas

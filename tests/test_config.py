@@ -95,9 +95,11 @@ def test_base_chains_cycles_and_unknown_bases(tmp_path):
                                         "overrides: {goal: {num_envs: 2}, goal_tunnel: {total_steps: 5}}\n")
     name, preset = load_preset(str(tmp_path / "mine.yaml"))
     assert name == "mine" and preset["replay"] == {**load_preset("rnd_sipp")[1]["replay"], "prob": 0.5}
-    assert preset["overrides"] == {"goal": {"total_steps": 1000000, "num_envs": 2}, "goal_tunnel": {"total_steps": 5}}
+    assert preset["overrides"] == {"goal": {"total_steps": 300000, "num_envs": 2}, "goal_tunnel": {"total_steps": 5},
+                                   "goal_behind_wall": {"total_steps": 1000000},
+                                   "goal_on_wall": {"total_steps": 1000000}}
     config = resolve_config(str(tmp_path / "mine.yaml"), "arena", "goal", 0)
-    assert (config["total_steps"], config["num_envs"], config["agent"]["rnd"]["enabled"]) == (1000000, 2, True)
+    assert (config["total_steps"], config["num_envs"], config["agent"]["rnd"]["enabled"]) == (300000, 2, True)
     _refused(tmp_path, {"bad.yaml": "base: ppo\nppo: {learning_rate: 1}\n"},
              r"bad\.yaml\.ppo: unknown key 'learning_rate'")
     _refused(tmp_path, {"list.yaml": "overrides: [goal]\n"}, r"list\.yaml: overrides: expected a mapping")

@@ -220,11 +220,25 @@ def test_set_lists_expand_as_a_product_with_named_run_directories(tmp_path):
     assert all(c.config["agent"]["ppo"]["epochs"] == 2 and c.run_dir.parent == Path("o").resolve() for c in cells)
 
 
+def test_a_grid_starts_task_by_task_and_seed_by_seed():
+    """So a long grid stopped part-way has whole tasks, each with every agent on the same seeds."""
+    cells = load_grid(sweeps_dir() / "hard_tasks.yaml")
+    assert [(c.env_name, c.agent, c.seed) for c in cells[:4]] == [
+        ("goal_on_wall", "ppo", 0), ("goal_on_wall", "sipp_replay", 0),
+        ("goal_on_wall", "ppo", 1), ("goal_on_wall", "sipp_replay", 1)]
+    assert [c.env_name for c in cells] == ["goal_on_wall"] * 6 + ["goal_occluded_tunnel"] * 6
+    assert {c.config["total_steps"] for c in cells} == {1_000_000}
+    assert {c.config["train"]["checkpoint_every"] for c in cells} == {20_000}
+
+
 def test_shipped_grids_are_the_papers_experiments():
     arenas = load_grid(sweeps_dir() / "paper_arenas.yaml")
     assert len(arenas) == 5 * 2 * 5
     budgets = {(c.config["env"]["name"], c.config["agent"]["name"]): c.config["total_steps"] for c in arenas}
-    assert budgets[("goal", "ppo")] == 1_000_000 and budgets[("goal_on_wall", "sipp_replay")] == 2_000_000
+    # the x-axes of the paper's Figure 9
+    assert budgets == {(task, agent): steps for task, steps in [
+        ("goal", 300_000), ("goal_behind_wall", 1_000_000), ("goal_tunnel", 1_000_000),
+        ("goal_occluded_tunnel", 2_000_000), ("goal_on_wall", 1_000_000)] for agent in ("ppo", "sipp_replay")}
     assert {c.config["agent"]["name"] for c in arenas} == {"ppo", "sipp_replay"}
     atari = load_grid(sweeps_dir() / "paper_atari.yaml")
     assert {c.env_name for c in atari} == {"Gravitar", "Venture", "Solaris"}

@@ -272,8 +272,9 @@ def test_paper_values_and_task_overrides():
     assert config["env"]["decision_period"] == 3  # one agent step = 2 Animal-AI steps of 3 frames
     env = resolve_config("ppo", "arena", "goal", 0, sets=["env.frame_skip=1", "env.decision_period=1"])["env"]
     assert (env["frame_skip"], env["decision_period"]) == (1, 1)
-    assert config["total_steps"] == 2_000_000
-    assert resolve_config("sipp_replay", "arena", "goal", 0)["total_steps"] == 1_000_000  # override
+    assert config["total_steps"] == 1_000_000  # the paper's Figure 9: goal-tunnel over 1M live steps
+    assert resolve_config("sipp_replay", "arena", "goal", 0)["total_steps"] == 300_000  # its goal panel
+    assert resolve_config("sipp_replay", "arena", "goal_occluded_tunnel", 0)["total_steps"] == 2_000_000
 
 
 def test_set_overrides_and_errors():

@@ -20,7 +20,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "A grid file holds tasks (or arenas: arena files, or atari: games), agents, seeds (a list or a count), "
         "set (KEY: value or KEY: [values], a product), budget (live steps: a number or one per task), num_envs "
         "and out; see sweeps/paper_arenas.yaml.")
-    parser.add_argument("grid", metavar="GRID", help="a grid file, or a shipped grid: paper_arenas, paper_atari")
+    parser.add_argument("grid", metavar="GRID", help="a grid file, or a shipped grid (sweeps/*.yaml): paper_arenas, paper_atari, goal_replay, hard_tasks")
     parser.add_argument("--out", help="output folder (default: the grid's `out`)")
     parser.add_argument("--steps", type=int, help="one live-step budget for every run, e.g. a short try of a grid "
                         "(give it its own --out)")

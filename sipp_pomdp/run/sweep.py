@@ -337,9 +337,11 @@ def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> l
             run_name = "-".join([key, config["agent"]["name"]] + ([variant] if variant else []) + [f"seed{seed}"])
             cells.append(Cell(run_name, out_dir / run_name, kind, name, agent, seed, budgets[key], num_envs,
                               items, variant, config))
-    # seeds vary slowest: every task x agent (x set) cell of seed 0 starts before any of seed 1, so a
-    # grid stopped part-way still compares its agents on the same seeds
-    cells.sort(key=lambda c: list(seeds).index(c.seed))
+    # tasks in the grid's order, then seeds: each task's agent x set cells of seed 0 start before any
+    # of its seed 1, so a grid stopped part-way has finished whole tasks first and compares its agents
+    # on the same seeds
+    task_order = [(kind, name) for kind, name, _, _ in envs]
+    cells.sort(key=lambda c: (task_order.index((c.env_kind, c.env_name)), list(seeds).index(c.seed)))
     names_seen: dict[str, int] = {}
     for cell in cells:
         names_seen[cell.name] = names_seen.get(cell.name, 0) + 1

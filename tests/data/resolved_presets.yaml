@@ -505,7 +505,7 @@ ppo arena goal:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 1000000
+  total_steps: 300000
   num_envs: 8
   train:
     log_every: 1
@@ -557,7 +557,7 @@ ppo arena goal_tunnel:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -609,7 +609,7 @@ ppo arena my/goal_behind_wall.yaml:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -753,7 +753,7 @@ rnd arena goal:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 1000000
+  total_steps: 300000
   num_envs: 8
   train:
     log_every: 1
@@ -805,7 +805,7 @@ rnd arena goal_tunnel:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -857,7 +857,7 @@ rnd arena my/goal_behind_wall.yaml:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -1001,7 +1001,7 @@ rnd_sipp arena goal:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 1000000
+  total_steps: 300000
   num_envs: 8
   train:
     log_every: 1
@@ -1053,7 +1053,7 @@ rnd_sipp arena goal_tunnel:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -1105,7 +1105,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       init_steps: 1000
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -1249,7 +1249,7 @@ sipp_replay arena goal:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 1000000
+  total_steps: 300000
   num_envs: 8
   train:
     log_every: 1
@@ -1301,7 +1301,7 @@ sipp_replay arena goal_tunnel:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -1353,7 +1353,7 @@ sipp_replay arena my/goal_behind_wall.yaml:
       init_steps: 6400
       feature_dim: 512
   seed: 0
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 8
   train:
     log_every: 1
@@ -1549,7 +1549,7 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       init_steps: 1000
       feature_dim: 512
   seed: 1
-  total_steps: 2000000
+  total_steps: 1000000
   num_envs: 4
   train:
     log_every: 1
