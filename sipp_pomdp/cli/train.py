@@ -7,6 +7,8 @@ import signal
 import sys
 from pathlib import Path
 
+import yaml
+
 from sipp_pomdp.agent.config import ConfigError
 from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.run import rundir
@@ -18,6 +20,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     env.add_argument("--task", help="one of the five SIPP tasks, e.g. goal, goal_tunnel")
     env.add_argument("--arena", metavar="FILE", help="an Animal-AI arena YAML file")
     env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
+    env.add_argument("--gym", metavar="ID", help="any Gymnasium env with a uint8 image observation and Discrete "
+                     "actions, e.g. MiniWorld-Maze-v0 (module:Id imports module first); resized to 84x84, stacked 4")
+    parser.add_argument("--gym-kwargs", metavar="MAPPING", help="keyword arguments of gymnasium.make for --gym, "
+                        "as YAML or JSON, e.g. '{max_episode_steps: 500}'")
     parser.add_argument("--agent", help=f"preset name in agents/ or a preset file (default {DEFAULT_AGENT})")
     parser.add_argument("--seed", type=int, help="run seed (default 0)")
     parser.add_argument("--steps", type=int, help="live env steps to train for (default: the preset's total_steps); "
@@ -52,7 +58,7 @@ def run(args: argparse.Namespace) -> int:
         if args.video_every < 0:
             raise RunDirError(f"--video-every {args.video_every}: expected 0 (never) or more live steps")
         config, run_dir, resume = resolve_run(_env(args), args.agent, args.seed, args.steps, args.num_envs, args.set,
-                                              args.device, args.run_dir, args.resume)
+                                              args.device, args.run_dir, args.resume, _gym_kwargs(args))
         rundir.check_writable(run_dir)
         workers = default_env_workers(config["num_envs"]) if args.env_workers is None else args.env_workers
         train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
@@ -74,4 +80,21 @@ def _env(args: argparse.Namespace) -> tuple[str, str] | None:
         return "arena", str(path.resolve())
     if args.atari:
         return "atari", args.atari
+    if args.gym:
+        return "gym", args.gym
     return None
+
+
+def _gym_kwargs(args: argparse.Namespace) -> dict | None:
+    """--gym-kwargs read as a YAML (or JSON) mapping; None when not given."""
+    if args.gym_kwargs is None:
+        return None
+    if not args.gym:
+        raise RunDirError("--gym-kwargs is for --gym envs only")
+    try:
+        kwargs = yaml.safe_load(args.gym_kwargs)
+    except yaml.YAMLError as exc:
+        raise RunDirError(f"--gym-kwargs: not YAML or JSON: {str(exc).splitlines()[0]}") from None
+    if not isinstance(kwargs, dict):
+        raise RunDirError(f"--gym-kwargs: expected a mapping such as '{{max_episode_steps: 500}}', got {kwargs!r}")
+    return kwargs

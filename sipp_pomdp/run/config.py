@@ -12,6 +12,7 @@ task/game/arena, the command line's --seed/--steps/--num-envs, then each
 field spelt out, so a run never depends on the defaults of a later version:
 
     env:   {kind: arena|atari, name: <task, game or arena path>, ...EnvConfig}
+           {kind: gym, name: <Gymnasium id>, kwargs: {...}, frame_stack}
     agent: {name: <preset stem>, ppo: PPOConfig, replay: ReplayConfig, rnd: RNDConfig}
     seed, total_steps, num_envs, train: TrainConfig
 
@@ -34,7 +35,7 @@ from sipp_pomdp.agent.config import (AGENT_SECTIONS, ConfigError, PPOConfig, Rep
 from sipp_pomdp.data import data_dir
 
 PRESET_KEYS = ("base", "total_steps", "num_envs", "env", "ppo", "replay", "rnd", "train", "overrides")
-ENV_KINDS = ("arena", "atari")
+ENV_KINDS = ("arena", "atari", "gym")  # gym: any Gymnasium pixel env (sipp_pomdp.gym_pixels)
 
 
 # --------------------------------------------------------------------------- the defaults
@@ -262,7 +263,10 @@ def override_key(env_kind: str, env_name: str) -> str:
 
 
 def resolve_config(agent: str, env_kind: str, env_name: str, seed: int, total_steps: int | None = None,
-                   num_envs: int | None = None, sets: list[str] | tuple[str, ...] = ()) -> dict:
+                   num_envs: int | None = None, sets: list[str] | tuple[str, ...] = (),
+                   gym_kwargs: dict | None = None) -> dict:
+    """A run's whole config: the preset over the defaults, its task override, the command line's
+    values, then ``sets``. ``gym_kwargs`` (kind gym only) go to ``gymnasium.make``."""
     if env_kind not in ENV_KINDS:
         raise ConfigError(f"env kind must be one of {ENV_KINDS}, got {env_kind!r}")
     name, preset = load_preset(agent)
@@ -273,6 +277,13 @@ def resolve_config(agent: str, env_kind: str, env_name: str, seed: int, total_st
     env = {"kind": env_kind, "name": env_name}
     if env_kind == "arena" and preset["env"] is not None:
         env.update(preset["env"])
+    if env_kind == "gym":
+        if gym_kwargs is not None and not isinstance(gym_kwargs, dict):
+            raise ConfigError(f"--gym-kwargs: expected a mapping such as '{{\"size\": 9}}', got {gym_kwargs!r}")
+        env.update(kwargs=dict(gym_kwargs or {}),
+                   frame_stack=(preset["env"] or {}).get("frame_stack") or EnvConfig().frame_stack)
+    elif gym_kwargs:
+        raise ConfigError("--gym-kwargs is for --gym envs only")
     config = {
         "env": env,
         "agent": {"name": name, **{s: preset[s] for s in AGENT_SECTIONS}},

@@ -2,7 +2,8 @@
 
 Each factory gives what one sub-env of ``sipp_pomdp.envs.make_vector_env``
 would be: the arena env wrapped in ``FrameStackObservation(env, k,
-padding_type="reset")``. The agent steps them one by one (see slots.py).
+padding_type="reset")``; an Atari game under its protocol; or any
+Gymnasium pixel env at 84x84, stacked the same way (sipp_pomdp.gym_pixels). The agent steps them one by one (see slots.py).
 
 Seeds: training episodes start from seeds drawn in [0, 2**31); evaluation
 uses the fixed seeds ``EVAL_SEED_BASE + k`` >= 2**31, so the two never meet.
@@ -19,6 +20,7 @@ import numpy as np
 from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.envs import FRAME_STACK
 from sipp_pomdp.envs import make_env as make_arena_env
+from sipp_pomdp.gym_pixels import make_gym_env
 from sipp_pomdp.run.config import ENV_KINDS
 
 EVAL_SEED_BASE = 2**31
@@ -47,6 +49,8 @@ def make_env(env_config: dict, render_mode: str | None = None):
         env = make_arena_env(name, render_mode=render_mode, **arena_kwargs(env_config))
         return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack") or FRAME_STACK,
                                                   padding_type="reset")
+    if kind == "gym":
+        return make_gym_env(name, env_config.get("kwargs"), env_config.get("frame_stack") or FRAME_STACK)
     return make_atari_env(name)
 
 

@@ -199,7 +199,8 @@ class Mp4Writer:
 
 @dataclass(frozen=True)
 class EnvSpec:
-    """What to record on: kind 'arena' (a task name or an arena file) or 'atari' (a game)."""
+    """What to record on: kind 'arena' (a task name or an arena file), 'atari' (a game) or 'gym'
+    (a Gymnasium id)."""
 
     kind: str
     name: str
@@ -210,7 +211,8 @@ class EnvSpec:
     def from_config(cls, config: dict) -> "EnvSpec":
         """The env of a run's config.yaml (`env: {kind, name, frame_skip, ..., frame_stack}`)."""
         env = config["env"]
-        kwargs = tuple(arena_kwargs(env).items()) if env["kind"] == "arena" else ()
+        kwargs = (tuple(arena_kwargs(env).items()) if env["kind"] == "arena" else
+                  (("kwargs", env.get("kwargs") or {}),) if env["kind"] == "gym" else ())
         return cls(kind=env["kind"], name=str(env["name"]), kwargs=kwargs,
                    frame_stack=int(env.get("frame_stack") or FRAME_STACK))
 
@@ -227,6 +229,12 @@ def make_recording_env(spec: EnvSpec):
     if spec.kind == "atari" and kwargs.get("max_steps") is not None:
         env = TimeLimit(env, max_episode_steps=int(kwargs["max_steps"]))
     return env
+
+
+def agent_view_rgb(obs) -> np.ndarray:
+    """The newest frame of a frame stack, as RGB (a grayscale frame repeated in three channels)."""
+    frame = np.asarray(obs)[-1]
+    return np.repeat(frame[..., None], 3, axis=2) if frame.ndim == 2 else frame
 
 
 def atari_screen(env) -> np.ndarray:
@@ -272,6 +280,8 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
     def frame() -> np.ndarray:
         if kind == "atari":
             return compose_atari_frame(atari_screen(env), atari_text(episode, episodes, step, reward), scale)
+        if kind == "gym":  # what the agent sees (its newest 84x84 frame), as any env has that
+            return compose_atari_frame(agent_view_rgb(obs), atari_text(episode, episodes, step, reward), scale)
         pixel = base.overhead_pixel(info["agent_pos"], overhead_size)
         trail.append((int(pixel[0]), int(pixel[1])))
         goal_pos = info.get("goal_pos")

@@ -43,8 +43,8 @@ from sipp_pomdp.run.config import load_preset, override_key, resolve_config
 from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
 from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
 
-GRID_KEYS = ("tasks", "arenas", "atari", "agents", "seeds", "budget", "num_envs", "set", "out")
-ENV_KEYS = ("tasks", "arenas", "atari")
+GRID_KEYS = ("tasks", "arenas", "atari", "gym", "agents", "seeds", "budget", "num_envs", "set", "out")
+ENV_KEYS = ("tasks", "arenas", "atari", "gym")
 TOKEN_FILE = ".sweep"  # in OUT: a random token that every Ray worker must read back (a shared path)
 
 
@@ -138,7 +138,7 @@ class Cell:
             return ["--resume", str(self.run_dir), "--steps", str(self.config["total_steps"]), *common]
         _remove_empty_dirs(self.run_dir)  # a kill between mkdir and config.yaml leaves only empty folders
         env_flag = {"arena": "--arena" if self.env_name.endswith((".yaml", ".yml")) else "--task",
-                    "atari": "--atari"}[self.env_kind]
+                    "atari": "--atari", "gym": "--gym"}[self.env_kind]
         argv = [env_flag, self.env_name, "--agent", self.agent, "--seed", str(self.seed)]
         if self.steps is not None:
             argv += ["--steps", str(self.steps)]
@@ -219,11 +219,15 @@ def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> l
         except ValueError as exc:
             fail(ln, "atari", str(exc))
         envs.append(("atari", name, ln, "atari"))
+    for name, ln in names("gym"):  # Gymnasium ids; checked when a cell starts (making one may be slow)
+        envs.append(("gym", name, ln, "gym"))
     if not envs:
-        fail(grid.line, "tasks", "say what to train on: tasks (task names), arenas (arena files) or atari (games)")
+        fail(grid.line, "tasks", "say what to train on: tasks (task names), arenas (arena files), atari (games) "
+             "or gym (Gymnasium ids)")
     if len({kind for kind, *_ in envs}) > 1:
-        fail(line("atari"), "atari", "a grid is either arenas (tasks, arenas) or Atari games, not both "
-             "(their reports differ); make two grid files")
+        fail(line("atari") if "atari" in grid else line("gym"), "atari" if "atari" in grid else "gym",
+             "a grid is either arenas (tasks, arenas), Atari games or Gymnasium envs, not a mix "
+             "(their reports differ); make one grid file each")
 
     agents = names("agents")
     if not agents:
@@ -334,7 +338,9 @@ def load_grid(path: Path, out: str | None = None, steps: int | None = None) -> l
                 config = resolve_config(agent, kind, name, seed, budgets[key], num_envs, items)
             except ConfigError as exc:
                 fail(line("set"), "set", f"{exc} (cell {key}, {agent}, {' '.join(items)}, seed {seed})")
-            run_name = "-".join([key, config["agent"]["name"]] + ([variant] if variant else []) + [f"seed{seed}"])
+            folder_key = key.replace(":", "_").replace("/", "_")  # a gym 'module:Id' or 'namespace/Id'
+            run_name = "-".join([folder_key, config["agent"]["name"]] + ([variant] if variant else [])
+                                + [f"seed{seed}"])
             cells.append(Cell(run_name, out_dir / run_name, kind, name, agent, seed, budgets[key], num_envs,
                               items, variant, config))
     # tasks in the grid's order, then seeds: each task's agent x set cells of seed 0 start before any

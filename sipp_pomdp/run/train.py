@@ -35,6 +35,7 @@ from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.envs import resolve_arena
+from sipp_pomdp.gym_pixels import UnsupportedEnv, check_gym_env
 from sipp_pomdp.run import provenance, rundir
 from sipp_pomdp.run.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
@@ -54,19 +55,22 @@ def check_device(device: str) -> None:
 
 def resolve_run(env: tuple[str, str] | None, agent: str | None = None, seed: int | None = None,
                 steps: int | None = None, num_envs: int | None = None, overrides: list[str] | None = None,
-                device: str = "cpu", run_dir=None, resume=None) -> tuple[dict, Path, bool]:
+                device: str = "cpu", run_dir=None, resume=None,
+                gym_kwargs: dict | None = None) -> tuple[dict, Path, bool]:
     """The config, run directory and resume flag of a train command. ``env`` is (kind, name) or
     None; every other None means "not given". With ``resume`` (a run directory) the given values
     must match the stored config (a new ``steps`` is a new budget); otherwise a new run."""
     if resume:
         run_dir = Path(resume)
         stored = read_run_config(run_dir)
-        given = [env, agent, seed, num_envs, overrides or None]
+        given = [env, agent, seed, num_envs, overrides or None, gym_kwargs]
         if any(g is not None for g in given):
             kind, name = env or (stored["env"]["kind"], stored["env"]["name"])
+            if kind == "gym" and gym_kwargs is None:
+                gym_kwargs = stored["env"].get("kwargs")
             asked = resolve_config(agent or stored["agent"]["name"], kind, name,
                                    stored["seed"] if seed is None else seed,
-                                   stored["total_steps"], num_envs or stored["num_envs"], overrides)
+                                   stored["total_steps"], num_envs or stored["num_envs"], overrides, gym_kwargs)
             diff = config_diff(with_precision(stored, device)[0], with_precision(asked, device)[0])
             if diff:
                 raise RunDirError(f"{run_dir} was trained with a different config, refusing to resume:\n  "
@@ -75,19 +79,27 @@ def resolve_run(env: tuple[str, str] | None, agent: str | None = None, seed: int
             return rundir.new_budget(stored, steps, run_dir), run_dir, True
         return stored, run_dir, True
     if env is None:
-        raise RunDirError("say what to train on: --task NAME, --arena FILE or --atari GAME (or --resume RUN_DIR)")
-    check_env_name(*env)
+        raise RunDirError("say what to train on: --task NAME, --arena FILE, --atari GAME or --gym ID "
+                          "(or --resume RUN_DIR)")
+    check_env_name(*env, gym_kwargs=gym_kwargs)
     seed = 0 if seed is None else seed
-    config = resolve_config(agent or DEFAULT_AGENT, env[0], env[1], seed, steps, num_envs, overrides)
+    config = resolve_config(agent or DEFAULT_AGENT, env[0], env[1], seed, steps, num_envs, overrides, gym_kwargs)
     if run_dir:
         run_dir = Path(run_dir)
     else:
-        run_dir = Path("runs") / f"{override_key(*env)}-{config['agent']['name']}-seed{seed}"
+        env_part = override_key(*env).replace(":", "_").replace("/", "_")  # a gym 'module:Id' or 'ns/Id'
+        run_dir = Path("runs") / f"{env_part}-{config['agent']['name']}-seed{seed}"
     return config, run_dir, False
 
 
-def check_env_name(kind: str, name: str) -> None:
-    """Fail on a misspelt task or game before anything is written."""
+def check_env_name(kind: str, name: str, gym_kwargs: dict | None = None) -> None:
+    """Fail on a misspelt task or game, or a Gymnasium env of unsupported spaces, before anything is written."""
+    if kind == "gym":
+        try:
+            check_gym_env(name, gym_kwargs)
+        except UnsupportedEnv as exc:
+            raise RunDirError(str(exc)) from None
+        return
     try:
         if kind == "arena":
             try:
