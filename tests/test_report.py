@@ -272,3 +272,29 @@ def test_report_says_which_code_and_replay_rules_trained_each_group(tmp_path):
     rows = {r["run_dir"].split("/")[-1]: r for r in read_csv(out / "runs.csv")}
     assert rows["cut"]["replay"] == "draw=segment, ties=shortest" and rows["cut"]["commits"] == ""
     assert rows["whole"]["replay"] == "draw=episode, ties=newest" and rows["whole"]["commits"]
+
+
+def test_replay_diagnostics_show_whole_replays_and_the_buffer_over_time(tmp_path):
+    """replay.md / replay.csv: when the buffer first held an episode, the replay share, the reward
+    per completed replay (a replay cut before its rewarding step would pull it below 1), and the
+    stored episodes' length and age, per quarter of the run."""
+    from sipp_pomdp.run.diagnostics import diagnostics_tables, run_diagnostics
+
+    run = make_run(tmp_path / "runs", "r", "goal", "sipp_replay", 0, [100, 200, 300, 400], [0, 1, 1, 1])
+    config = yaml.safe_load((run / "config.yaml").read_text())
+    config["agent"]["replay"] = resolve_config("sipp_replay", "arena", "goal", 0)["agent"]["replay"]
+    (run / "config.yaml").write_text(yaml.safe_dump(config))
+    columns = ["live_steps", "success_rate", "new_episodes", "replay_fraction", "buffer_size", "replays_completed",
+               "replay_reward_per_episode", "buffer_mean_length", "buffer_mean_age"]
+    rows = [[100, 0, 1, 0.0, 0, 0, "", "", ""], [200, 1, 1, 0.1, 2, 1, 1.0, 300, 50],
+            [300, 1, 1, 0.3, 3, 3, 1.0, 320, 80], [400, 1, 1, 0.2, 3, 2, 0.5, 340, 120]]
+    (run / "metrics.csv").write_text("\n".join(",".join(map(str, r)) for r in [columns] + rows) + "\n")
+    d = run_diagnostics(run)
+    assert d["first_stored"] == 200
+    assert [s["replays"] for s in d["stretches"]] == [0, 1, 3, 2]
+    assert [s["replay_share"] for s in d["stretches"]] == [0.0, 0.1, 0.3, 0.2]
+    assert d["stretches"][-1]["reward_per_replay"] == 0.5 and d["stretches"][2]["reward_per_replay"] == 1.0
+    assert (d["stretches"][-1]["stored_length"], d["stretches"][-1]["stored_age"]) == (340, 120)
+    md, text = diagnostics_tables([report.load_run(run)])
+    assert "| r | 200 | 100 | 0 | 0.00 | – |" in md and text.splitlines()[0].startswith("run,task,agent")
+    assert diagnostics_tables([report.load_run(make_run(tmp_path / "b", "p", "goal", "ppo", 0, [1], [0]))]) is None

@@ -58,6 +58,7 @@ from sipp_pomdp.files import atomic_path, atomic_write
 from sipp_pomdp.agent.config import ConfigError, ReplayConfig
 from sipp_pomdp.run import provenance
 from sipp_pomdp.run.config import ENV_KINDS
+from sipp_pomdp.run.diagnostics import diagnostics_tables
 
 # Order of the paper's five tasks; other envs follow alphabetically.
 TASK_ORDER = ["goal", "goal_behind_wall", "goal_tunnel", "goal_occluded_tunnel", "goal_on_wall"]
@@ -699,6 +700,9 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     ]
     if found:
         outputs.append(("improvement.csv", improvements_csv(found)))
+    replay = diagnostics_tables(runs)  # REPLAY's own numbers, for the runs that have it
+    if replay is not None:
+        outputs += [("replay.md", replay[0]), ("replay.csv", replay[1])]
     for name, text in outputs:
         atomic_write(out / name, text)
         written.append(out / name)
