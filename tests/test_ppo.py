@@ -15,6 +15,14 @@ from toy_env import Corridor, make_stacked
 
 import gymnasium as gym
 
+# The same samples through different kernels (another layout or batch size) agree up to the
+# order of the sums; these bound the network's outputs at init, logits (about 0.01) and
+# values (about 1), at about 10x the differences measured on a 2-core AVX2 AMD EPYC (the
+# largest over 60 seeds and batches of 5 to 62: 1.2e-8 and 1.6e-6; channels_last against
+# contiguous over 30 seeds: 1.8e-8 and 1.7e-6). On the AMX Xeon they were equal bit for bit.
+LOGITS_ATOL = 1e-7
+VALUES_ATOL = 1e-5
+
 
 def test_gae_matches_hand_computation():
     # one env, three steps; the second transition ends an episode
@@ -94,7 +102,10 @@ def test_network_takes_uint8_stacks_and_orders_channels_frame_major():
     plain.load_state_dict(net.state_dict())
     with torch.no_grad():
         a, b = net(obs), plain(obs)
-    assert torch.allclose(a[0], b[0], atol=1e-5) and torch.allclose(a[1], b[1], atol=1e-5)
+    # two layouts, two sets of convolution kernels: equal up to summation order (measured on
+    # an AVX2 EPYC over 30 seeds: logits 1.8e-8 of about 0.01, values 1.7e-6 of about 1)
+    torch.testing.assert_close(a[0], b[0], rtol=0, atol=LOGITS_ATOL)
+    torch.testing.assert_close(a[1], b[1], rtol=0, atol=VALUES_ATOL)
     assert a[0].shape == (2, 9) and a[1].shape == (2,) and a[2] is None
     with pytest.raises(ValueError, match="shape"):
         net(torch.zeros(1, 4, 84, 84, dtype=torch.uint8))
@@ -112,9 +123,17 @@ def test_an_arranged_batch_gives_the_same_outputs_and_bf16_input_equals_autocast
     arranged = net.arrange(obs)
     assert arranged.dtype == torch.uint8 and arranged.shape == (5,) + net.input_shape
     with torch.no_grad():
-        for a, b in zip(net(obs), net(arranged[[4, 0]], arranged=True)):
-            if a is not None:
-                assert torch.equal(a[[4, 0]], b)
+        subset = net(arranged[[4, 0]], arranged=True)
+        # the same 2 samples arranged by the forward itself: the same shapes, strides and
+        # kernels, so the same numbers, bit for bit
+        for a, b in zip(net(obs[[4, 0]]), subset):
+            assert (a is None and b is None) or torch.equal(a, b)
+        # the whole batch of 5: another batch size takes other convolution kernels on some
+        # CPUs (an AVX2 EPYC), equal up to summation order
+        logits, values, _ = net(obs)
+    torch.testing.assert_close(subset[0], logits[[4, 0]], rtol=0, atol=LOGITS_ATOL)
+    torch.testing.assert_close(subset[1], values[[4, 0]], rtol=0, atol=VALUES_ATOL)
+    # elementwise and correctly rounded, whatever the SIMD width: exact
     autocast_input = arranged.float().mul_(1.0 / 255.0).to(torch.bfloat16 if precision == "bf16" else torch.float32)
     assert torch.equal(net.preprocess(obs), autocast_input)
     if len(obs_shape) == 4:  # (grayscale stacks have the arranged shape: only their memory order differs)
@@ -187,8 +206,10 @@ def test_replayed_steps_get_value_and_logp_from_the_current_network():
     with torch.no_grad():
         logits, values, _ = ppo.model(s.obs.reshape((-1,) + ppo.obs_shape))
     logp = torch.log_softmax(logits, -1).gather(1, s.actions.reshape(-1, 1)).squeeze(1)
-    assert torch.allclose(s.values.flatten(), values, atol=1e-5)
-    assert torch.allclose(s.logprobs.flatten(), logp, atol=1e-5)
+    # collected 3 at a time, recomputed 120 at once: other kernels (measured on an AVX2 EPYC,
+    # seeds 1-4: values 7.3e-8 of about 0.1, log-probabilities 4.8e-7 of about 2.2)
+    torch.testing.assert_close(s.values.flatten(), values, rtol=0, atol=1e-6)
+    torch.testing.assert_close(s.logprobs.flatten(), logp, rtol=0, atol=5e-6)
 
 
 def test_replay_logp_zero_gives_replayed_actions_probability_one():
@@ -242,8 +263,9 @@ def test_time_limit_bootstraps_from_the_final_observation():
         final_obs, reward, terminated, truncated, _ = env.step(a)
     assert truncated and not terminated and reward == 0.0
     with torch.no_grad():
-        final_value = ppo.model(torch.from_numpy(final_obs[None]))[1].item()
-    assert s.rewards[2, 0].item() == pytest.approx(0.99 * final_value, rel=1e-5)
+        final_value = ppo.model(torch.from_numpy(final_obs[None]))[1].numpy()
+    # the collector's forward of this one final obs, the same kernels: the float32 product exactly
+    assert s.rewards[2, 0].item() == (0.99 * final_value)[0]
     assert s.rewards[0, 0].item() == 0.0
 
 
