@@ -29,5 +29,11 @@ def test_state_dict_keys_shapes_and_seeded_init_are_unchanged(name):
     assert list(state) == list(pinned)
     for key, value in state.items():
         assert list(value.shape) == pinned[key]["shape"], key
-        assert float(value.double().sum()) == pytest.approx(pinned[key]["sum"], abs=1e-4), key
-        assert float(value.double().abs().sum()) == pytest.approx(pinned[key]["abs_sum"], rel=1e-6, abs=1e-4), key
+        # Pinned on the AMX Xeon, rounded to 6 decimals (at most 5e-7 off). The orthogonal init
+        # is a QR decomposition whose last bits depend on the CPU's LAPACK kernels: on an AVX2
+        # EPYC the sums differed by up to 2.6e-8 of the tensor's absolute sum beyond that
+        # rounding (1.6e-5 of 578 on rnd_gray's predictor.9, 3.5e-4 of 32,000 on rnd_rgb's
+        # predictor.7). Another init moves a sum by about sqrt(numel) x its std, far more.
+        tol = 1e-6 + 3e-7 * pinned[key]["abs_sum"]
+        assert float(value.double().sum()) == pytest.approx(pinned[key]["sum"], rel=0, abs=tol), key
+        assert float(value.double().abs().sum()) == pytest.approx(pinned[key]["abs_sum"], rel=0, abs=tol), key

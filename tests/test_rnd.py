@@ -58,7 +58,7 @@ def test_update_proportion_masks_samples():
     frames = torch.randint(0, 255, (64, 1, 84, 84), dtype=torch.uint8)
     full = rnd.predictor_loss(frames, 1.0).item()
     errors = (rnd.predictor(rnd.normalize(frames)) - rnd.target(rnd.normalize(frames))).pow(2).mean(1)
-    assert full == pytest.approx(errors.mean().item(), rel=1e-5)
+    assert full == pytest.approx(errors.mean().item(), rel=1e-6)  # measured: equal on an AVX2 EPYC
     with pytest.raises(ValueError):
         rnd.predictor_loss(frames, 0.0)
 
@@ -80,7 +80,10 @@ def test_partial_update_is_the_mean_error_of_the_chosen_samples_and_their_gradie
     errors = (rnd.predictor(x) - rnd.target(x).detach()).pow(2).mean(1)
     masked = (errors * mask).sum() / mask.sum()
     masked.backward()
-    assert loss.item() == pytest.approx(masked.item(), rel=1e-5)
+    # a batch of the chosen samples against the whole batch: other kernels, so a tolerance; over
+    # 10 seeds on an AVX2 EPYC the loss differed by 1.3e-7 relative, the gradients by at most
+    # a fifth of the tolerance below (9.5e-6 on gradients of up to about 40)
+    assert loss.item() == pytest.approx(masked.item(), rel=1e-6)
     for got, want in zip(grads, (p.grad for p in rnd.predictor.parameters())):
         torch.testing.assert_close(got, want, rtol=1e-4, atol=1e-6)
 
@@ -93,8 +96,9 @@ def test_observation_statistics_are_running_mean_and_std_and_inputs_are_clipped(
     rnd.update_obs_stats(torch.from_numpy(a))
     rnd.update_obs_stats(torch.from_numpy(b))
     both = np.concatenate([a, b]).astype(np.float64)
-    np.testing.assert_allclose(rnd.obs_mean.numpy(), both.mean(0), rtol=1e-4)
-    np.testing.assert_allclose(rnd.obs_var.numpy(), both.var(0), rtol=1e-3)
+    # float32 running statistics against float64 (measured: 3.3e-6 and 1.4e-5 relative)
+    np.testing.assert_allclose(rnd.obs_mean.numpy(), both.mean(0), rtol=3e-5)
+    np.testing.assert_allclose(rnd.obs_var.numpy(), both.var(0), rtol=1.5e-4)
     x = rnd.normalize(torch.from_numpy(b))
     assert x.dtype == torch.float32 and x.abs().max() <= 5.0
     with pytest.raises(ValueError, match="last_frame"):
@@ -139,7 +143,8 @@ def test_state_dict_round_trip():
     restored = RND(in_channels=3)
     restored.load_state_dict(rnd.state_dict())
     frames = torch.from_numpy(rng.integers(0, 256, (4, 3, 84, 84)).astype(np.uint8))
-    torch.testing.assert_close(restored.intrinsic_reward(frames), rnd.intrinsic_reward(frames))
+    # the same weights, batch and kernels in one process: the same numbers, bit for bit
+    assert torch.equal(restored.intrinsic_reward(frames), rnd.intrinsic_reward(frames))
     assert torch.equal(restored.obs_count, rnd.obs_count)
 
     normalizer = RewardNormalizer(num_envs=3, gamma=0.99)
