@@ -17,10 +17,29 @@ def test_auto_picks_bf16_only_where_the_hardware_has_it(monkeypatch):
     assert precision.resolve("auto", "cpu")[0] == "bf16"
     monkeypatch.setattr(precision, "cpu_bf16_flags", lambda: ())
     assert precision.resolve("auto", "cpu")[0] == "fp32"
-    assert precision.resolve("auto", "cuda")[0] == "bf16"
     assert precision.resolve("bf16", "cpu") == ("bf16", "as configured")
     with pytest.raises(ValueError, match="train.precision"):
         precision.resolve("fp16", "cpu")
+
+
+@pytest.mark.parametrize("device", ["cuda", "cuda:0"])
+def test_auto_picks_bf16_on_cuda_only_where_the_device_has_it(monkeypatch, device):
+    asked = []
+
+    def is_bf16_supported(including_emulation=True):
+        asked.append(including_emulation)
+        return native
+
+    monkeypatch.setattr(torch.cuda, "is_bf16_supported", is_bf16_supported)
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)  # no torch.cuda.device() to enter here
+    monkeypatch.setattr(precision, "cpu_bf16_flags", lambda: ("amx_bf16",))  # the host CPU does not count
+    native = False  # e.g. a V100 or T4 (compute capability 7.x): bf16 only emulated
+    chosen, why = precision.resolve("auto", device)
+    assert chosen == "fp32" and "no native bf16" in why
+    native = True  # an A100 or H100
+    assert precision.resolve("auto", device) == ("bf16", "auto: the CUDA device has bf16")
+    assert asked == [False, False]  # emulated bf16 is not bf16 support
+    assert precision.resolve("fp32", device) == ("fp32", "as configured")
 
 
 def test_a_run_records_a_concrete_precision_and_old_configs_stay_fp32():
@@ -38,8 +57,10 @@ def test_a_run_records_a_concrete_precision_and_old_configs_stay_fp32():
 def test_one_update_in_bf16_gives_the_losses_of_fp32():
     """From the same weights, optimiser state, rollout and minibatch order, bf16 autocast of the
     trunk changes the losses by little: the heads and the losses stay fp32, and bf16 keeps 8 bits
-    of mantissa, so relative errors of about 1% on the features are expected. Tolerances: 2e-2
-    relative (loss terms), 1e-2 absolute on the entropy (about 2.2 for 9 near-uniform actions)."""
+    of mantissa. Tolerances at about 10x the largest differences measured over seeds 0-4 on an
+    AVX2 EPYC: 1e-2 relative or 2e-5 absolute on the loss terms (value loss 9.3e-4 relative,
+    policy loss 1.8e-6 and loss 2.8e-6 absolute), 2e-6 absolute on the entropy (1.2e-7; about
+    2.2 for 9 near-uniform actions), cosine of the weight updates above 0.9 (1 - cosine 8.3e-3)."""
     torch.manual_seed(0)
     cfg = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.n_steps=32", "ppo.epochs=1", "ppo.minibatches=2"])
     ppo = PPO([lambda: make_stacked(goal=3, max_steps=10)] * 2, cfg["agent"], seed=0)
@@ -55,8 +76,8 @@ def test_one_update_in_bf16_gives_the_losses_of_fp32():
         steps[mode] = torch.cat([(w - start["model"][k]).flatten() for k, w in ppo.model.state_dict().items()])
     fp32, bf16 = results["fp32"], results["bf16"]
     for key in ("loss", "policy_loss", "value_loss"):
-        assert bf16[key] == pytest.approx(fp32[key], rel=2e-2, abs=1e-4), key
-    assert bf16["entropy"] == pytest.approx(fp32["entropy"], abs=1e-2)
+        assert bf16[key] == pytest.approx(fp32[key], rel=1e-2, abs=2e-5), key
+    assert bf16["entropy"] == pytest.approx(fp32["entropy"], abs=2e-6)
     # and the two updates move the weights the same way
     cosine = torch.nn.functional.cosine_similarity(steps["fp32"], steps["bf16"], dim=0).item()
     print(f"cosine of the fp32 and bf16 weight updates: {cosine:.3f}")

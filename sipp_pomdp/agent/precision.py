@@ -4,8 +4,12 @@ Under ``bf16`` the convolutions and the trunk's linear layer run in bfloat16
 (torch autocast); parameters, optimiser state, the heads (logits and values)
 and every loss stay float32, so log-probabilities and ratios keep fp32
 resolution. ``auto`` picks bf16 where it pays: a CPU with AMX-BF16 or
-AVX512-BF16 (one Adam step of the arena CNN 2.2x faster, DESIGN.md), or CUDA;
-fp32 elsewhere (on AVX2-only CPUs bf16 gains about 10% and costs precision).
+AVX512-BF16 (one Adam step of the arena CNN 2.2x faster, DESIGN.md), or a CUDA
+device that runs bf16 natively (``torch.cuda.is_bf16_supported``: compute
+capability 8.0 and up, or ROCm); fp32 elsewhere: on an AVX2-only CPU torch has
+no oneDNN bf16 convolution and falls back to a slow one (one Adam step 9x
+slower than fp32 on a 2-core AMD EPYC, README "Performance"), and a pre-Ampere
+GPU only emulates bf16.
 """
 
 from __future__ import annotations
@@ -33,6 +37,16 @@ def cpu_bf16_flags() -> tuple[str, ...]:
     return ()
 
 
+def cuda_bf16(device: str | torch.device) -> bool:
+    """Whether ``device`` runs bf16 natively, as torch says: not counting emulation, which
+    ``is_bf16_supported`` counts by default (a pre-Ampere GPU then "supports" it, slowly)."""
+    index = torch.device(device).index
+    if index is None or not torch.cuda.is_available():
+        return torch.cuda.is_bf16_supported(including_emulation=False)
+    with torch.cuda.device(index):
+        return torch.cuda.is_bf16_supported(including_emulation=False)
+
+
 def resolve(precision: str, device: str | torch.device) -> tuple[str, str]:
     """-> (fp32 | bf16, why) for a requested ``precision`` on ``device``."""
     if precision not in PRECISIONS:
@@ -40,7 +54,9 @@ def resolve(precision: str, device: str | torch.device) -> tuple[str, str]:
     if precision != "auto":
         return precision, "as configured"
     if torch.device(device).type == "cuda":
-        return "bf16", "auto: CUDA"
+        if cuda_bf16(device):
+            return "bf16", "auto: the CUDA device has bf16"
+        return "fp32", "auto: the CUDA device has no native bf16 (compute capability below 8.0)"
     flags = cpu_bf16_flags()
     if flags:
         return "bf16", f"auto: the CPU has {', '.join(flags)}"

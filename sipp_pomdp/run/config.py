@@ -72,7 +72,7 @@ class TrainConfig(Section):
     torch_threads: int = 0
     """torch threads for the update; 0 = the cores this process may use (pin with taskset)"""
     precision: str = "auto"
-    """fp32 | bf16 | auto: bf16 autocast of the CNN trunks where the CPU has AMX-BF16/AVX512-BF16, or on CUDA"""
+    """fp32 | bf16 | auto: bf16 autocast of the CNN trunks where the CPU has AMX-BF16/AVX512-BF16, or on a CUDA device with native bf16"""
 
 
 @dataclass(frozen=True)
