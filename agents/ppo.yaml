@@ -11,10 +11,10 @@ overrides:                # per-task changes, keyed by task, game or arena-file 
   # the budgets: the x-axes of the paper's Figure 9 (goal 300k, goal-behind-wall 1M, goal-tunnel
   # 1M, goal-occluded-tunnel 2M = the default total_steps, goal-on-wall 1M live steps)
   goal:
-    total_steps: 300000
+    total_steps: 300000     # Figure 9, goal panel
   goal_behind_wall:
-    total_steps: 1000000
+    total_steps: 1000000    # Figure 9, goal-behind-wall panel
   goal_tunnel:
-    total_steps: 1000000
+    total_steps: 1000000    # Figure 9, goal-tunnel panel
   goal_on_wall:
-    total_steps: 1000000
+    total_steps: 1000000    # Figure 9, goal-on-wall panel (its axis ends at 1M)
