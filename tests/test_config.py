@@ -12,10 +12,11 @@ import pytest
 import yaml
 
 from sipp_pomdp.agent import config as agent_config
-from sipp_pomdp.agent.config import AgentConfig, ConfigError, PPOConfig, ReplayConfig
+from sipp_pomdp.agent.config import AgentConfig, ConfigError, PPOConfig, ReplayConfig, SILConfig
 from sipp_pomdp.run import config as run_config
 from sipp_pomdp.run.config import (TrainConfig, available_presets, dump, load_preset, presets_dir, resolve_config,
-                                   with_precision)
+                                   upgraded, validate, with_precision)
+from sipp_pomdp.run.rundir import read_run_config, same_but_budget
 
 DATA = Path(__file__).parent / "data"
 
@@ -132,3 +133,30 @@ def test_typed_sections_read_resolved_and_old_configs():
         PPOConfig.from_dict({k: v for k, v in config["agent"]["ppo"].items() if k != "clip"}, "ppo")
     with pytest.raises(ConfigError, match=r"unknown keys \['nope'\]"):
         PPOConfig.from_dict({**config["agent"]["ppo"], "nope": 1})
+
+
+def test_sil_is_off_but_in_sil_ppo_and_a_config_from_before_it_reads_it_as_off(tmp_path):
+    """The pinned configs gained only the sil section: off at its defaults everywhere, on in
+    sil_ppo, whose configs are ppo's otherwise. A run directory written before the section existed
+    reads, validates, compares and resumes as a run without SIL."""
+    pinned = _pinned()
+    off = dataclasses.asdict(SILConfig())
+    assert not off["enabled"]
+    for key, config in pinned.items():
+        if not key.startswith("sil_ppo "):
+            assert config["agent"]["sil"] == off, key
+            continue
+        assert config["agent"]["sil"] == {**off, "enabled": True}, key
+        assert {**config, "agent": {**config["agent"], "name": "ppo", "sil": off}} == pinned["ppo" + key[7:]], key
+    assert yaml.safe_load((presets_dir() / "sil_ppo.yaml").read_text()) == {"base": "ppo", "sil": {"enabled": True}}
+
+    config = resolve_config("sipp_replay", "arena", "goal", 0)
+    old = {**config, "agent": {k: v for k, v in config["agent"].items() if k != "sil"}}
+    assert AgentConfig.from_dict(old["agent"]).sil == SILConfig()
+    validate(old)
+    assert upgraded(old) == config and upgraded(config) is config
+    assert same_but_budget(old, config) == []
+    (tmp_path / "config.yaml").write_text(dump(old))
+    assert read_run_config(tmp_path) == config
+    with pytest.raises(ConfigError, match=r"sil\.batch_size must be >= 1"):
+        resolve_config("sil_ppo", "arena", "goal", 0, sets=["sil.batch_size=0"])

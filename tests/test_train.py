@@ -17,7 +17,7 @@ import yaml
 from sipp_pomdp.agent import load_policy
 from sipp_pomdp.agent.config import LAST_SEGMENT_COMMIT, ConfigError
 from sipp_pomdp.run.config import available_presets, presets_dir, resolve_config
-from sipp_pomdp.run.rundir import BASE_COLUMNS
+from sipp_pomdp.run.rundir import BASE_COLUMNS, SIL_COLUMNS
 
 TINY = ["--task", "goal", "--num-envs", "2", "--set", "ppo.n_steps=64", "--set", "ppo.epochs=1",
         "--set", "train.checkpoint_every=128", "--no-progress"]
@@ -211,6 +211,39 @@ def test_a_run_from_before_replay_draw_resumes_with_the_episode_draw(tmp_path):
     assert "draw" not in yaml.safe_load((run_dir / "config.yaml").read_text())["agent"]["replay"]
     state = torch.load(run_dir / "checkpoints" / "latest.pt", weights_only=True)
     assert state["ppo"]["replay"]["buffer"]["ties"] == "newest"
+
+
+def test_a_run_from_before_sil_resumes_without_it(tmp_path):
+    """A run directory written before the sil section existed (config.yaml and the checkpoint's
+    config without it) resumes as the run without SIL it was."""
+    run_dir = tmp_path / "old"
+    result = _train(*TINY, "--agent", "ppo", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+    _rewrite_run(run_dir, lambda config: config["agent"].pop("sil"))
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert [int(r["live_steps"]) for r in _rows(run_dir)] == [128, 256]
+    assert "sil_buffer_steps" not in _rows(run_dir)[0]
+
+
+def test_sil_ppo_logs_its_buffer_and_updates_and_resumes_with_its_buffer(tmp_path):
+    """SIL's columns in metrics.csv, its buffer in the checkpoint (weights_only) and back after a resume.
+    Every 20-step episode is stored (sil.reward_threshold=-1), so 3 a slot fill 120 steps > 100 in the
+    first rollout and its SIL updates run."""
+    run_dir = tmp_path / "sil"
+    sil = ["--set", "env.max_steps=20", "--set", "sil.reward_threshold=-1", "--set", "sil.batch_size=32",
+           "--set", "sil.updates=2"]
+    result = _train(*TINY, *sil, "--agent", "sil_ppo", "--steps", "128", "--run-dir", str(run_dir))
+    assert result.returncode == 0, result.stderr
+    (row,) = _rows(run_dir)
+    assert set(SIL_COLUMNS) <= set(row)
+    assert (int(row["sil_buffer_steps"]), int(row["sil_buffer_episodes"]), int(row["sil_updates"])) == (120, 6, 2)
+    assert 0.0 <= float(row["sil_positive_share"]) <= 1.0 and float(row["sil_value_loss"]) >= 0.0
+    state = torch.load(run_dir / "checkpoints" / "latest.pt", weights_only=True)
+    assert sum(len(e["actions"]) for e in state["ppo"]["sil"]["buffer"]["episodes"]) == 120
+    result = _train("--resume", str(run_dir), "--steps", "256", "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert [int(r["sil_buffer_steps"]) for r in _rows(run_dir)] == [120, 240]  # the stored 120 came back
 
 
 def test_a_run_of_the_removed_segment_draw_is_refused_in_one_line(tmp_path):

@@ -1,6 +1,6 @@
 """The agent's hyperparameters, typed: what PPO reads.
 
-Every default of the ``ppo``, ``replay`` and ``rnd`` sections lives here,
+Every default of the ``ppo``, ``replay``, ``rnd`` and ``sil`` sections lives here,
 once, with its comment: the frozen dataclasses below, in the manner of
 CleanRL's ``Args``. The learner reads a resolved config's ``agent`` section
 with ``AgentConfig.from_dict``. Presets, the env and training-loop settings
@@ -164,7 +164,68 @@ class RNDConfig(Section):
     """size of the target's and predictor's output (Burda et al.)"""
 
 
-AGENT_SECTIONS = {"ppo": PPOConfig, "replay": ReplayConfig, "rnd": RNDConfig}
+@dataclass(frozen=True)
+class SILConfig(Section):
+    """Self-Imitation Learning's PPO variant (Oh et al. 2018; sipp_pomdp.agent.sil), with the values of
+    the authors' code, junhyukoh/self-imitation-learning at e9676f9: ``self_imitation.py`` (baselines/common),
+    ``ppo2_sil.py`` and ``run_mujoco_sil.py`` (baselines/ppo2); ``file:line`` below is there.
+
+    Taken from the PPO it rides on, as ``ppo2_sil.py`` wires it: the discount of R (``gamma``, 0.99 in
+    ppo2_sil.py:15), the entropy weight (``ent_coef``, passed as ``w_entropy`` at ppo2_sil.py:76; 0.0 in
+    run_mujoco_sil.py:34, so their MuJoCo runs had SIL's entropy term off; here the PPO's 0.02 keeps it on),
+    the optimiser and its learning rate (the PPO's Adam, ppo2_sil.py:81). The gradient-norm clip is the
+    PPO's ``ppo.max_grad_norm`` (0.5); theirs is ``build_train_op``'s own default, 0.5
+    (self_imitation.py:340), which ppo2_sil.py:81 leaves as it is and which equals their PPO's 0.5, so the
+    two agree until ``ppo.max_grad_norm`` is changed. R is computed from the rewards PPO learns from
+    (``ppo.reward_clip``), as the authors pass their PPO's reward scaling (``fn_reward=env.process_reward``)."""
+
+    enabled: bool = False
+    """keep the steps of rewarded episodes and imitate those that beat the value; off = no SIL buffer"""
+    buffer_steps: int = 50000
+    """steps kept, whole oldest episodes evicted first (ppo2_sil.py:77 max_steps=50000; the A2C default is
+    1e5, self_imitation.py:187); stored as single uint8 frames: 50,000 x 84 x 84 x 3 = 1.06 GB full"""
+    updates: int = 10
+    """SIL minibatch updates after each PPO update (run_mujoco_sil.py:50 --sil-update 10; ppo2_sil.py:175)"""
+    batch_size: int = 512
+    """steps per SIL minibatch, at most the steps stored (self_imitation.py:185, 305)"""
+    min_steps: int = 100
+    """SIL updates start once more than this many steps are stored (self_imitation.py:304 ``> 100``)"""
+    alpha: float = 0.6
+    """priority exponent: a step is sampled in proportion to clip(R - V, 0, clip)^alpha (run_mujoco_sil.py:52)"""
+    beta: float = 0.1
+    """importance-weight exponent, weights (N P(i))^-beta over their maximum (run_mujoco_sil.py:53;
+    self_imitation.py:142-151)"""
+    clip: float = 1.0
+    """R - V is clipped to [0, clip] in the policy weight, the value gradient and the priority
+    (self_imitation.py:186, 324, 335)"""
+    value_coef: float = 0.01
+    """weight of the value loss (run_mujoco_sil.py:51 --sil-value 0.01); the code adds it as
+    0.5 x value_coef x the loss (self_imitation.py:337), a factor 0.5 the paper's Eq. 3 does not have"""
+    max_nlogp: float = 100.0
+    """cap on -log pi(a|s) in the policy loss's value (ppo2_sil.py:77 max_nlogp=100; the A2C default is 5,
+    self_imitation.py:188)"""
+    min_batch: int = 64
+    """the losses are sums over the minibatch divided by max(valid samples, min_batch), a valid sample
+    being one with R > V (self_imitation.py:188, 314)"""
+    loss_coef: float = 0.1
+    """the SIL loss's weight, before the gradient clip (ppo2_sil.py:80 set_loss_weight(0.1);
+    self_imitation.py:342)"""
+    reward_threshold: float = 0.0
+    """a finished episode is stored when one of its raw rewards exceeds this (self_imitation.py:269
+    ``if r > 0``); on the binary tasks that is a success"""
+
+
+AGENT_SECTIONS = {"ppo": PPOConfig, "replay": ReplayConfig, "rnd": RNDConfig, "sil": SILConfig}
+#: sections a config written before they existed lacks: such a run trained without them (off, at the
+#: defaults), and reads so (``with_legacy_sections``)
+LEGACY_SECTIONS = ("sil",)
+
+
+def with_legacy_sections(agent: dict) -> dict:
+    """A resolved ``agent`` dict with every section of LEGACY_SECTIONS it lacks added, at its defaults
+    (off): a run directory from before SIL existed trained without it."""
+    missing = {s: dataclasses.asdict(AGENT_SECTIONS[s]()) for s in LEGACY_SECTIONS if s not in agent}
+    return {**agent, **missing} if missing else agent
 
 
 @dataclass(frozen=True)
@@ -174,11 +235,14 @@ class AgentConfig:
     ppo: PPOConfig
     replay: ReplayConfig
     rnd: RNDConfig
+    sil: SILConfig
     name: str = ""
 
     @classmethod
     def from_dict(cls, agent: dict) -> AgentConfig:
-        """The typed sections of a resolved config's ``agent`` dict (a run's config.yaml)."""
+        """The typed sections of a resolved config's ``agent`` dict (a run's config.yaml; one from
+        before a LEGACY_SECTIONS section existed reads it as off)."""
+        agent = with_legacy_sections(agent)
         sections = {s: section.from_dict(agent[s], s) for s, section in AGENT_SECTIONS.items()}
         return cls(**sections, name=agent.get("name", ""))
 
@@ -216,3 +280,15 @@ def validate_agent(agent: dict, num_envs: int) -> None:
         raise ConfigError(f"replay.buffer_size must be >= 1, got {replay['buffer_size']}")
     if not 0.0 < agent["rnd"]["update_proportion"] <= 1.0:
         raise ConfigError("rnd.update_proportion must be in (0, 1]")
+    sil = with_legacy_sections(agent)["sil"]
+    for key in ("buffer_steps", "batch_size", "min_batch"):
+        if sil[key] < 1:
+            raise ConfigError(f"sil.{key} must be >= 1, got {sil[key]}")
+    for key in ("updates", "min_steps"):
+        if sil[key] < 0:
+            raise ConfigError(f"sil.{key} must be >= 0, got {sil[key]}")
+    for key in ("alpha", "clip", "max_nlogp"):  # alpha > 0: the authors assert it (self_imitation.py:85)
+        if not sil[key] > 0:
+            raise ConfigError(f"sil.{key} must be positive, got {sil[key]}")
+    if sil["beta"] < 0:
+        raise ConfigError(f"sil.beta must be >= 0, got {sil['beta']}")

@@ -1,4 +1,4 @@
-"""PPO from pixels, with REPLAY and RND as options of the one algorithm.
+"""PPO from pixels, with REPLAY, RND and SIL as options of the one algorithm.
 
 Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
 
@@ -10,7 +10,8 @@ Read top to bottom, an iteration is CleanRL's ppo_atari.py in three stages:
 3. ``update``: epochs x minibatches of the clipped policy loss, the
    (clipped) extrinsic value loss, entropy bonus (and, with RND, the
    unclipped intrinsic value loss and the predictor loss), with advantage
-   normalisation and gradient-norm clipping.
+   normalisation and gradient-norm clipping; with SIL, its self-imitation
+   updates follow.
 
 REPLAY (SIPP, "Match or Replay"; DESIGN.md) lives in replay.py behind one
 object: at each of a slot's episode boundaries, with probability
@@ -20,6 +21,11 @@ buffer (across rollouts if it is longer) while its live env stays paused
 observe and do, and tells it what the live envs did. Replayed steps are not
 interactions: they are counted apart from ``live_steps``, the budget and
 every x-axis.
+
+SIL-PPO (Oh et al. 2018, the authors' PPO variant) lives in sil.py behind
+one object: it watches the live episodes through the same three calls as
+REPLAY (``start``, ``record``, ``episode_ended``), keeps the rewarded ones,
+and ``update`` runs its minibatch updates after PPO's epochs.
 """
 
 from __future__ import annotations
@@ -37,6 +43,7 @@ from sipp_pomdp.agent.config import AgentConfig
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
+from sipp_pomdp.agent.sil import SIL
 from sipp_pomdp.agent.slots import make_slots, usable_cores
 from sipp_pomdp.agent.storage import RolloutStorage
 
@@ -141,14 +148,14 @@ def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
 
 class PPO:
     """The learner and its env slots. ``agent_config`` is a resolved preset's
-    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``), read into the typed
-    sections of sipp_pomdp.agent.config."""
+    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``, ``sil``), read into the
+    typed sections of sipp_pomdp.agent.config."""
 
     def __init__(self, env_fns: list[Callable[[], gym.Env]], agent_config: dict, seed: int,
                  device: str | torch.device = "cpu", update_threads: int | None = None, env_workers: int = 0,
                  precision: str = "fp32"):
         typed = AgentConfig.from_dict(agent_config)
-        self.cfg, self.replay_cfg, self.rnd_cfg = typed.ppo, typed.replay, typed.rnd
+        self.cfg, self.replay_cfg, self.rnd_cfg, self.sil_cfg = typed.ppo, typed.replay, typed.rnd, typed.sil
         self.device = torch.device(device)
         # Collection and update both use ``update_threads`` (default: the cores
         # this process may use). Torch's thread count is per process, so each
@@ -186,9 +193,15 @@ class PPO:
         self.optimizer = torch.optim.Adam(params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
         self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape)
 
-        self.rng = np.random.default_rng(seed)  # replay decisions and RND's random warm-up actions
+        self.rng = np.random.default_rng(seed)  # replay decisions, RND's random warm-up actions, SIL's draws
         self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng)
                        if self.replay_cfg.enabled else None)
+        self.sil = (SIL(self.sil_cfg, self.num_envs, self.stack_size, gamma=self.cfg.gamma,
+                        reward_clip=self.cfg.reward_clip, ent_coef=self.cfg.ent_coef,
+                        max_grad_norm=self.cfg.max_grad_norm, rng=self.rng)
+                    if self.sil_cfg.enabled else None)
+        # the parts that record the live episodes, told when a slot's live env starts, steps and ends
+        self.episode_watchers = [part for part in (self.replay, self.sil) if part is not None]
 
         # counters (checkpointed)
         self.live_steps = 0       # env interactions: the budget and every x-axis
@@ -224,9 +237,9 @@ class PPO:
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
-        if self.replay is not None:
+        for part in self.episode_watchers:
             for i in range(self.num_envs):
-                self.replay.start(i, self.live_obs[i])
+                part.start(i, self.live_obs[i])
 
     def _rnd_warm_up(self, steps_per_slot: int) -> None:
         """Random-action steps (counted as live steps: they are interactions) whose
@@ -310,8 +323,8 @@ class PPO:
                     next_obs_for_rnd[i] = final_obs if ended else step.obs
                     self.episode_return[i] += reward
                     self.episode_length[i] += 1
-                    if self.replay is not None:
-                        self.replay.record(i, int(actions_np[i]), reward, final_obs if ended else step.obs)
+                    for part in self.episode_watchers:
+                        part.record(i, int(actions_np[i]), reward, final_obs if ended else step.obs)
                     if ended:
                         finished.append(self._finish_live_episode(i, step))
                 rewards[i] = reward if reward_clip is None else np.clip(reward, -reward_clip, reward_clip)
@@ -342,7 +355,7 @@ class PPO:
         return stats
 
     def _finish_live_episode(self, i: int, step) -> dict:
-        """Book-keeping when slot i's live episode ends; offers it to the imitation buffer."""
+        """Book-keeping when slot i's live episode ends; offers it to the buffers (REPLAY's, SIL's)."""
         info = step.info
         episode = {"return": float(self.episode_return[i]), "length": int(self.episode_length[i]),
                    "success": bool(info["success"]) if "success" in info else None,
@@ -350,8 +363,8 @@ class PPO:
         self.episodes += 1
         self.episode_return[i] = 0.0
         self.episode_length[i] = 0
-        if self.replay is not None:
-            self.replay.episode_ended(i, step.terminated, step.obs, self.live_steps)
+        for part in self.episode_watchers:
+            part.episode_ended(i, step.terminated, step.obs, self.live_steps)
         return episode
 
     def _intrinsic_rewards(self) -> float:
@@ -386,7 +399,7 @@ class PPO:
             group["lr"] = lr
 
     def update(self) -> dict[str, float]:
-        """Epochs x minibatches of PPO on the stored rollout -> mean loss statistics."""
+        """Epochs x minibatches of PPO on the stored rollout, then SIL's updates -> mean loss statistics."""
         cfg = self.cfg
         batch = self.storage.flat(self.device)
         n = batch["actions"].shape[0]
@@ -420,9 +433,11 @@ class PPO:
                 for key, value in stats.items():
                     totals[key] = totals.get(key, 0.0) + float(value)
                 updates += 1
+        out = {key: value / updates for key, value in totals.items()}
+        if self.sil is not None:  # SIL-PPO: the self-imitation updates follow the epochs (ppo2_sil.py)
+            out.update(self.sil.update(self.model, self.optimizer, self.params))
         self.model.eval()
         self.iteration += 1
-        out = {key: value / updates for key, value in totals.items()}
         out["explained_variance"] = explained_variance(self.storage.values.flatten(), self.storage.returns.flatten())
         return out
 
@@ -441,6 +456,8 @@ class PPO:
         }
         if self.replay is not None:
             state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
+        if self.sil is not None:
+            state["sil"] = self.sil.state_dict()  # its buffer: up to 1.06 GB at the defaults
         if self.rnd is not None:
             state["rnd"] = self.rnd.state_dict()
             normalizer = self.reward_normalizer.state_dict()
@@ -457,6 +474,8 @@ class PPO:
         torch.set_rng_state(state["torch_rng"])
         if self.replay is not None:  # a checkpoint from before replays were saved has the buffer alone
             self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
+        if self.sil is not None and "sil" in state:  # a checkpoint without SIL's buffer starts it empty
+            self.sil.load_state_dict(state["sil"])
         if self.rnd is not None:
             self.rnd.load_state_dict(state["rnd"])
             normalizer = dict(state["reward_normalizer"])

@@ -2,7 +2,7 @@
 
 The run's own settings live here, once, with their comments: the arena env's
 (``EnvConfig``), the training loop's (``TrainConfig``) and the budget
-(``Preset``); the agent's sections (ppo, replay, rnd) are
+(``Preset``); the agent's sections (ppo, replay, rnd, sil) are
 sipp_pomdp.agent.config's. A preset states only what differs, over its
 ``base:`` preset or else these defaults, in the manner of rl-baselines3-zoo.
 Resolution, in order: the defaults, the preset's ``base:`` chain (the
@@ -13,7 +13,7 @@ field spelt out, so a run never depends on the defaults of a later version:
 
     env:   {kind: arena|atari, name: <task, game or arena path>, ...EnvConfig}
            {kind: gym, name: <Gymnasium id>, kwargs: {...}, frame_stack}
-    agent: {name: <preset stem>, ppo: PPOConfig, replay: ReplayConfig, rnd: RNDConfig}
+    agent: {name: <preset stem>, ppo: PPOConfig, replay: ReplayConfig, rnd: RNDConfig, sil: SILConfig}
     seed, total_steps, num_envs, train: TrainConfig
 
 The learner reads its section typed: ``AgentConfig.from_dict(config["agent"])``.
@@ -31,10 +31,10 @@ from typing import ClassVar
 import yaml
 
 from sipp_pomdp.agent.config import (AGENT_SECTIONS, ConfigError, PPOConfig, ReplayConfig, RNDConfig, Section,
-                                     checked, validate_agent)
+                                     SILConfig, checked, validate_agent, with_legacy_sections)
 from sipp_pomdp.data import data_dir
 
-PRESET_KEYS = ("base", "total_steps", "num_envs", "env", "ppo", "replay", "rnd", "train", "overrides")
+PRESET_KEYS = ("base", "total_steps", "num_envs", "env", "ppo", "replay", "rnd", "sil", "train", "overrides")
 ENV_KINDS = ("arena", "atari", "gym")  # gym: any Gymnasium pixel env (sipp_pomdp.gym_pixels)
 
 
@@ -92,6 +92,8 @@ class Preset:
     """SIPP's REPLAY"""
     rnd: RNDConfig = field(default_factory=RNDConfig)
     """Random Network Distillation"""
+    sil: SILConfig = field(default_factory=SILConfig)
+    """Self-Imitation Learning's PPO variant"""
     train: TrainConfig = field(default_factory=TrainConfig)
     """the training loop's settings"""
 
@@ -334,6 +336,15 @@ def _validate_env(env: dict) -> None:
     for key, (ok, expected) in checks.items():
         if key in env and not ok(env[key]):
             raise ConfigError(f"env.{key} must be {expected}, got {env[key]!r}")
+
+
+def upgraded(config: dict) -> dict:
+    """A run's stored config with the agent sections it predates added as that run trained: off
+    (sipp_pomdp.agent.config.LEGACY_SECTIONS), so that it resumes and compares like a new one."""
+    if not isinstance(config, dict) or not isinstance(config.get("agent"), dict):
+        return config  # not a run config: the reader's own checks say why
+    agent = with_legacy_sections(config["agent"])
+    return config if agent is config["agent"] else {**config, "agent": agent}
 
 
 def config_diff(a: dict, b: dict, prefix: str = "") -> list[str]:

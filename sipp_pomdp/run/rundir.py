@@ -17,7 +17,7 @@ import yaml
 from sipp_pomdp.agent import checkpoint
 from sipp_pomdp.atari import protocol_record
 from sipp_pomdp.files import atomic_write, writable_folder_problem
-from sipp_pomdp.run.config import config_diff, dump, validate, with_precision
+from sipp_pomdp.run.config import config_diff, dump, upgraded, validate, with_precision
 from sipp_pomdp.run.envs import make_env
 
 DEFAULT_AGENT = "sipp_replay"  # the preset of a new run that names none
@@ -33,6 +33,10 @@ BASE_COLUMNS = [
 #: so two rows may share live_steps, never an iteration
 KEY_COLUMN = "iteration"
 RND_COLUMNS = ["intrinsic_reward", "value_loss_int", "rnd_loss"]
+#: with SIL: its buffer (steps, episodes), the SIL updates of the row's iteration (none until it holds more
+#: than sil.min_steps steps), the share of their sampled steps with R > V (clip(R - V, 0, 1) > 0) and their losses
+SIL_COLUMNS = ["sil_buffer_steps", "sil_buffer_episodes", "sil_updates", "sil_positive_share", "sil_policy_loss",
+               "sil_value_loss", "sil_entropy"]
 
 class RunDirError(RuntimeError):
     """A run directory that cannot be started or resumed as asked."""
@@ -68,8 +72,9 @@ def new_budget(stored: dict, steps: int, run_dir: Path) -> dict:
 
 def same_but_budget(a: dict, b: dict) -> list[str]:
     """config_diff, ignoring total_steps (which --resume --steps may change); a config from
-    before train.precision existed counts as fp32, the precision it trained in."""
-    a, b = with_precision(a, "cpu")[0], with_precision(b, "cpu")[0]
+    before train.precision existed counts as fp32, the precision it trained in, and one from
+    before an agent section existed as having it off (run.config.upgraded)."""
+    a, b = with_precision(upgraded(a), "cpu")[0], with_precision(upgraded(b), "cpu")[0]
     return config_diff({**a, "total_steps": None}, {**b, "total_steps": None})
 
 
@@ -87,11 +92,12 @@ def record_budget(run_dir: Path, stored: dict, config: dict, live_steps: int) ->
 
 
 def read_run_config(run_dir: Path) -> dict:
+    """A run's config.yaml, with the agent sections it predates added as off (run.config.upgraded)."""
     path = Path(run_dir) / "config.yaml"
     if not path.is_file():
         raise RunDirError(f"{run_dir} is not a run directory (no config.yaml)")
     with open(path) as f:
-        return yaml.safe_load(f)
+        return upgraded(yaml.safe_load(f))
 
 
 

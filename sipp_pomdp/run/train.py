@@ -149,7 +149,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
     provenance.record(run_dir, ppo.live_steps, ppo.iteration)
-    columns = rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.rnd is not None else [])
+    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.rnd is not None else [])
+               + (rundir.SIL_COLUMNS if ppo.sil is not None else []))
     if state is not None or restart_in_place:
         rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.iteration if state is not None else -1)
     ppo.start(training_seeds(config["seed"], config["num_envs"], restarts), rnd_warm_up=state is None)
@@ -216,6 +217,8 @@ def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, prog
             }
             if "intrinsic_reward" in rollout:
                 row["intrinsic_reward"] = rollout["intrinsic_reward"]
+            if ppo.sil is not None:
+                row.update(sil_buffer_steps=ppo.sil.buffer.steps, sil_buffer_episodes=len(ppo.sil.buffer))
             log.write(row)
             bar.set_postfix(sps=f"{row['sps']:.0f}", success="-" if row["success_rate"] is None
                             else f"{row['success_rate']:.2f}",

@@ -1,5 +1,7 @@
 # Resolved configs of every shipped preset, written by the code before issue 16's typed config;
 # tests/test_config.py checks that resolve_config still gives exactly these.
+# The sil section (issue 27) was added to every config at its defaults (off), and the sil_ppo
+# preset's configs beside the others; nothing else changed.
 atari_rnd arena goal:
   env:
     kind: arena
@@ -38,6 +40,20 @@ atari_rnd arena goal:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -84,6 +100,20 @@ atari_rnd arena goal_tunnel:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -130,6 +160,20 @@ atari_rnd arena my/goal_behind_wall.yaml:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -176,6 +220,20 @@ atari_rnd atari Gravitar:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -222,6 +280,20 @@ atari_rnd atari Pong:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -268,6 +340,20 @@ atari_rnd_sipp arena goal:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -314,6 +400,20 @@ atari_rnd_sipp arena goal_tunnel:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -360,6 +460,20 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -406,6 +520,20 @@ atari_rnd_sipp atari Gravitar:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -452,6 +580,20 @@ atari_rnd_sipp atari Pong:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 500000000
   num_envs: 128
@@ -504,6 +646,20 @@ ppo arena goal:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 300000
   num_envs: 8
@@ -556,6 +712,20 @@ ppo arena goal_tunnel:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -608,6 +778,20 @@ ppo arena my/goal_behind_wall.yaml:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -654,6 +838,20 @@ ppo atari Gravitar:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -700,6 +898,20 @@ ppo atari Pong:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -752,6 +964,20 @@ rnd arena goal:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 300000
   num_envs: 8
@@ -804,6 +1030,20 @@ rnd arena goal_tunnel:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -856,6 +1096,20 @@ rnd arena my/goal_behind_wall.yaml:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -902,6 +1156,20 @@ rnd atari Gravitar:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -948,6 +1216,20 @@ rnd atari Pong:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -1000,6 +1282,20 @@ rnd_sipp arena goal:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 300000
   num_envs: 8
@@ -1052,6 +1348,20 @@ rnd_sipp arena goal_tunnel:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -1104,6 +1414,20 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -1150,6 +1474,20 @@ rnd_sipp atari Gravitar:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -1196,6 +1534,20 @@ rnd_sipp atari Pong:
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -1248,6 +1600,20 @@ sipp_replay arena goal:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 300000
   num_envs: 8
@@ -1300,6 +1666,20 @@ sipp_replay arena goal_tunnel:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -1352,6 +1732,20 @@ sipp_replay arena my/goal_behind_wall.yaml:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 1000000
   num_envs: 8
@@ -1398,6 +1792,20 @@ sipp_replay atari Gravitar:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -1444,6 +1852,20 @@ sipp_replay atari Pong:
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 0
   total_steps: 2000000
   num_envs: 8
@@ -1496,6 +1918,20 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 3
   total_steps: 1000
   num_envs: 2
@@ -1548,6 +1984,20 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       update_proportion: 1.0
       init_steps: 1000
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 1
   total_steps: 1000000
   num_envs: 4
@@ -1594,11 +2044,343 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       update_proportion: 0.25
       init_steps: 6400
       feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
   seed: 2
   total_steps: 5000
   num_envs: 128
   train:
     log_every: 1
     checkpoint_every: 1000000
+    torch_threads: 0
+    precision: auto
+sil_ppo arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sil_ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: true
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sil_ppo arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sil_ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: true
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sil_ppo arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sil_ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: true
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sil_ppo atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: sil_ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: true
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sil_ppo atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: sil_ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: true
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
     torch_threads: 0
     precision: auto
