@@ -1,4 +1,4 @@
-"""`sipp-pomdp bench train`: PPO training steps/s beside Stable-Baselines3, and REPLAY's cost.
+"""`sipp-pomdp bench train`: PPO training steps/s beside Stable-Baselines3, and REPLAY's and SIL's cost.
 
 All on the same registered arena env, the same number of envs, n_steps,
 epochs and minibatch size, in the same run. The machines are shared and noisy, so the variants run
@@ -12,16 +12,22 @@ one warm-up round: drift hits them alike; read the ratios.
   but never replaying (``replay.prob=0``): the bookkeeping REPLAY costs.
 - ``ours+replay``: REPLAY as trained (``replay.prob=0.3``): a replayed step
   renders nothing, so it can be cheaper per agent step than a live one.
+- ``ours+sil``: SIL-PPO as trained (the ``sil_ppo`` preset): after each PPO
+  update, 10 SIL minibatch updates of 512 stored steps (their frame stacks
+  rebuilt from single frames), about 1.25x the samples PPO's 4 epochs pass
+  through the network, so expect about half of ``ours``'s speed.
 - ``sb3``: Stable-Baselines3 PPO ``CnnPolicy`` (DummyVecEnv + VecFrameStack(4)),
   SB3's default; ``sb3-subproc``: the same on SubprocVecEnv (one process per env).
 
 Ours steps its envs in ``--env-workers`` processes (train's default: one per
 core), which only step the slots that act.
 
-So that episodes end and the buffer fills within a short benchmark, episodes
-are cut at ``--max-steps`` (default 100) and the REPLAY variants store every
-episode (``replay.threshold=-1``). Agent steps/s = (n_steps x num_envs) /
-seconds per iteration, live and replayed alike.
+So that episodes end and the buffers fill within a short benchmark, episodes
+are cut at ``--max-steps`` (default 100) and the REPLAY and SIL variants store
+every episode (``replay.threshold=-1``, ``sil.reward_threshold=-1``), so SIL's
+buffer holds more than its 100 steps after the warm-up round and every timed
+iteration runs its updates. Agent steps/s = (n_steps x num_envs) / seconds per
+iteration, live and replayed alike.
 """
 
 from __future__ import annotations
@@ -45,22 +51,30 @@ from sipp_pomdp.run.config import resolve_config, with_precision
 from sipp_pomdp.run.envs import make_env_fns, training_seeds
 
 
+#: our variants: (preset, --set items)
+OUR_VARIANTS = {
+    "ours": ("ppo", []),
+    "ours-fp32": ("ppo", []),
+    "ours+buffer": ("sipp_replay", ["replay.prob=0.0", "replay.threshold=-1"]),
+    "ours+replay": ("sipp_replay", ["replay.prob=0.3", "replay.threshold=-1"]),
+    "ours+sil": ("sil_ppo", ["sil.reward_threshold=-1"]),
+}
+
+
 class Ours:
     """This package's PPO, one iteration at a time."""
 
     def __init__(self, task: str, num_envs: int, n_steps: int, max_steps: int, threads: int,
-                 replay_prob: float | None, env_workers: int, precision: str, device: str):
-        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}"]
-        preset = "ppo"
-        if replay_prob is not None:
-            preset = "sipp_replay"
-            sets += [f"replay.prob={replay_prob}", "replay.threshold=-1"]
+                 variant: str, env_workers: int, precision: str, device: str):
+        preset, variant_sets = OUR_VARIANTS[variant]
+        sets = [f"ppo.n_steps={n_steps}", f"env.max_steps={max_steps}", *variant_sets]
         config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
         config, _ = with_precision(config, device)
         torch.manual_seed(0)
         self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
                        env_workers=env_workers, precision=config["train"]["precision"])
         self.ppo.start(training_seeds(0, num_envs))
+        self.sil_updates = 0  # SIL minibatch updates in the last iteration
 
     def iteration(self) -> tuple[float, float, float]:
         """-> (seconds, of which collecting, replay fraction)."""
@@ -68,7 +82,7 @@ class Ours:
         stats = self.ppo.collect()
         collected = time.perf_counter()
         self.ppo.compute_advantages()
-        self.ppo.update()
+        self.sil_updates = self.ppo.update().get("sil_updates", 0)
         return time.perf_counter() - start, collected - start, stats["replay_fraction"]
 
     def close(self) -> None:
@@ -122,7 +136,7 @@ class SB3:
 
 
 def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threads=0, env_workers=None, device="cpu",
-        precision="auto", variants=("ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"),
+        precision="auto", variants=("ours", "ours-fp32", "ours+buffer", "ours+replay", "ours+sil", "sb3", "sb3-subproc"),
         json_path=None) -> int:
     """The training benchmark; results also to the JSON file ``json_path``."""
     threads = threads or auto_threads()
@@ -144,19 +158,27 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
         if variant.startswith("sb3"):
             runners[variant] = SB3(task, num_envs, n_steps, max_steps,
                                    subproc=variant == "sb3-subproc", device=device)
-        else:
-            prob = {"ours": None, "ours-fp32": None, "ours+buffer": 0.0, "ours+replay": 0.3}[variant]
-            runners[variant] = Ours(task, num_envs, n_steps, max_steps, threads, prob, workers,
+        elif variant in OUR_VARIANTS:
+            runners[variant] = Ours(task, num_envs, n_steps, max_steps, threads, variant, workers,
                                     "fp32" if variant == "ours-fp32" else precision, device)
+        else:
+            print(f"bench train: error: unknown variant {variant!r}; expected one of "
+                  f"{', '.join([*OUR_VARIANTS, 'sb3', 'sb3-subproc'])}", file=sys.stderr)
+            for runner in runners.values():
+                runner.close()
+            return 2
     # round-robin, one iteration each, so that the machine's drift hits every variant alike;
     # round 0 warms up (and fills the REPLAY buffer) and is not counted
     timings = {v: [] for v in runners}
+    sil_updates = []  # per timed iteration of ours+sil: it must run its updates to be measured
     try:
         for round_ in range(iterations + 1):
             for variant, runner in runners.items():
                 seconds, collecting, fraction = runner.iteration()
                 if round_ > 0:
                     timings[variant].append((seconds, collecting, fraction))
+                    if variant == "ours+sil":
+                        sil_updates.append(runner.sil_updates)
             if round_ > 0:
                 print(f"  round {round_}: " + ", ".join(f"{v} {batch / t[-1][0]:.0f}" for v, t in timings.items())
                       + " agent steps/s", flush=True)
@@ -182,6 +204,10 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
         if "ours" in results and variant in results:
             extra = results[variant]["seconds_per_iteration"] / results["ours"]["seconds_per_iteration"] - 1
             print(f"{variant} wall time per iteration vs ours: {100 * extra:+.1f}%")
+    if "ours" in results and "ours+sil" in results:
+        results["ours+sil"]["sil_updates_per_iteration"] = sum(sil_updates) / len(sil_updates)
+        print(f"ours+sil / ours: {results['ours+sil']['agent_steps_per_s'] / results['ours']['agent_steps_per_s']:.2f}x "
+              f"agent steps/s ({results['ours+sil']['sil_updates_per_iteration']:.0f} SIL updates per iteration)")
     if json_path:
         atomic_write(Path(json_path), json.dumps({"threads": threads, "env_workers": workers, "precision": precision,
                                                        "results": results}, indent=2) + "\n")

@@ -39,7 +39,7 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
                         help="our learner's train.precision (default auto, as train); SB3 runs fp32")
     parser.add_argument("--variants", nargs="*",
-                        default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "sb3", "sb3-subproc"],
+                        default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "ours+sil", "sb3", "sb3-subproc"],
                         help="which to run (default all)")
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
@@ -109,7 +109,7 @@ def _run_peers(args: argparse.Namespace) -> int:
 # name -> (arguments, run, one-line help)
 BENCHMARKS = {
     "env": (_env_arguments, _run_env, "arena env steps/s beside the raw MuJoCo limit; vector envs"),
-    "train": (_train_arguments, _run_train, "PPO training steps/s beside Stable-Baselines3; REPLAY overhead"),
+    "train": (_train_arguments, _run_train, "PPO training steps/s beside Stable-Baselines3; REPLAY and SIL overhead"),
     "atari": (_atari_arguments, _run_atari, "RND training steps/s on Gravitar beside the raw vector env"),
     "peers": (_peers_arguments, _run_peers, "steps/s beside Memory Maze and Miniworld"),
 }
