@@ -206,12 +206,12 @@ def test_report_gives_p_replay_over_ppo_with_its_ci_and_performance_profiles(tmp
     printed = capsys.readouterr().out
     rows = {r["task"]: r for r in read_csv(out / "improvement.csv")}
     goal = rows["goal"]
-    assert goal["label"] == "P(REPLAY > PPO)" and (goal["agent_runs"], goal["baseline_runs"]) == ("3", "3")
+    assert goal["label"] == "P(sipp_replay > ppo)" and (goal["agent_runs"], goal["baseline_runs"]) == ("3", "3")
     assert float(goal["probability"]) == pytest.approx(5.5 / 9)
     assert 0.0 <= float(goal["ci_low"]) <= float(goal["probability"]) <= float(goal["ci_high"]) <= 1.0
     assert float(goal["ci_low"]) < float(goal["ci_high"])
     assert float(rows["goal_tunnel"]["probability"]) == pytest.approx(0.5)  # identical runs: a coin flip
-    assert f"goal: P(REPLAY > PPO) = 0.61 [{float(goal['ci_low']):.2f}, {float(goal['ci_high']):.2f}]" in printed
+    assert f"goal: P(sipp_replay > ppo) = 0.61 [{float(goal['ci_low']):.2f}, {float(goal['ci_high']):.2f}]" in printed
     assert (out / "profiles.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "goal_tunnel" not in (out / "profiles.svg").read_text()
 
@@ -222,9 +222,36 @@ def test_no_probability_of_improvement_or_profiles_without_both_agents(tmp_path,
         make_run(tmp_path / "runs", f"goal_{seed}", "goal", "sipp_replay", seed, steps, [0.5] * 10)
     out = tmp_path / "report"
     assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
-    assert "P(REPLAY > PPO)" not in capsys.readouterr().out
+    assert "P(" not in capsys.readouterr().out
     assert not (out / "improvement.csv").exists()
     assert (out / "profiles.png").exists()  # one agent with 3 runs still has a profile
+
+
+def test_every_agent_beside_ppo_gets_its_probability_of_improvement_and_a_profile(tmp_path, capsys):
+    """Three agents on goal: P(sipp_replay > ppo) and P(sil_ppo > ppo), labelled with the agents'
+    names; rnd_sipp beside rnd too; every agent with 3 runs in the profile, one with 2 named as left out."""
+    steps = np.arange(1, 11) * 1000
+    finals = {"ppo": [0.1, 0.5, 0.6], "sipp_replay": [0.2, 0.5, 0.9], "sil_ppo": [0.5, 0.8, 0.9],
+              "rnd": [0.1, 0.2], "rnd_sipp": [0.3, 0.4]}
+    for agent, values in finals.items():
+        for seed, final in enumerate(values):
+            make_run(tmp_path / "runs", f"goal_{agent}_{seed}", "goal", agent, seed, steps, [final] * 10)
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    rows = {(r["agent"], r["baseline"]): r for r in read_csv(out / "improvement.csv")}
+    assert set(rows) == {("sipp_replay", "ppo"), ("sil_ppo", "ppo"), ("rnd", "ppo"), ("rnd_sipp", "ppo"),
+                         ("rnd_sipp", "rnd")}
+    assert {r["label"] for r in rows.values()} >= {"P(sil_ppo > ppo)", "P(sipp_replay > ppo)", "P(rnd_sipp > rnd)"}
+    assert float(rows["sil_ppo", "ppo"]["probability"]) == pytest.approx(7.5 / 9)  # 0.5, 0.8, 0.9 vs 0.1, 0.5, 0.6
+    assert float(rows["sipp_replay", "ppo"]["probability"]) == pytest.approx(5.5 / 9)
+    assert float(rows["rnd_sipp", "rnd"]["probability"]) == pytest.approx(1.0)
+    for (agent, baseline), row in rows.items():
+        assert f"goal: P({agent} > {baseline}) = {float(row['probability']):.2f} [" in printed
+    svg = (out / "profiles.svg").read_text()
+    for agent in ("ppo", "sipp_replay", "sil_ppo"):
+        assert f"{agent} (3 runs)" in svg
+    assert "not shown: rnd, rnd_sipp" in svg and "rnd (2 runs)" not in svg
 
 
 def test_confidence_intervals_do_not_depend_on_numpy_global_state():

@@ -25,13 +25,15 @@ How the numbers are made, so a reader can check them:
   ``metrics.aggregate_iqm``, ``library.get_interval_estimates``, 2,000
   resamples, fixed seed). The table lists how far (in live steps) each run went.
 - **Probability of improvement** (rliable's ``probability_of_improvement``,
-  with its 95% stratified-bootstrap CI): for each task that has runs of both
-  agents of a pair (``sipp_replay`` vs ``ppo``: "P(REPLAY > PPO)"; ``rnd_sipp``
-  vs ``rnd``), the chance that a random run of the first ends with a higher
-  final value than a random run of the second (ties count half).
+  with its 95% stratified-bootstrap CI): on each task, for every agent that
+  has runs beside ``ppo``'s ("P(sipp_replay > ppo)", "P(sil_ppo > ppo)", ...)
+  and for ``rnd_sipp`` beside ``rnd``, the chance that a random run of the
+  first ends with a higher final value than a random run of the second (ties
+  count half).
 - **Performance profiles** (rliable's ``create_performance_profile``): for
-  the arena tasks where every agent has 3 or more runs, the fraction of runs
-  whose final value exceeds tau, with 95% bootstrap bands (``profiles.png/.svg``).
+  each arena task, every agent with 3 or more runs there: the fraction of its
+  runs whose final value exceeds tau, with 95% bootstrap bands
+  (``profiles.png/.svg``); a panel names the agents it leaves out for too few runs.
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures
   quoted from the paper, and one learning-curve plot per game, with frames
   (live steps x 4, the frame-skip) on the x-axis.
@@ -79,8 +81,10 @@ ATARI_AGENT_LABELS = {"atari_rnd": "RND", "atari_rnd_sipp": "RND+SIPP"}
 BOOTSTRAP_RESAMPLES = 2000  # as rliable's own examples for probability of improvement and profiles
 CONFIDENCE = 0.95
 MIN_RUNS_FOR_PROFILES = 3
-# (agent, baseline) preset pairs whose probability of improvement is reported, with their names.
-IMPROVEMENT_PAIRS = [("sipp_replay", "ppo", "REPLAY", "PPO"), ("rnd_sipp", "rnd", "RND+SIPP", "RND")]
+#: every other agent on a task is compared with this one: P(agent > ppo)
+BASELINE_AGENT = "ppo"
+#: (agent, baseline) preset pairs compared besides those with BASELINE_AGENT
+IMPROVEMENT_PAIRS = [("rnd_sipp", "rnd")]
 
 
 class ReportError(ValueError):
@@ -387,7 +391,7 @@ class Improvement:
     task: str
     agent: str
     baseline: str
-    label: str  # e.g. "P(REPLAY > PPO)"
+    label: str  # e.g. "P(sipp_replay > ppo)"
     runs: tuple[int, int]
     probability: float
     low: float
@@ -405,15 +409,23 @@ def probability_of_improvement(task: str, agent: "Summary", baseline: "Summary",
                        point, low, high)
 
 
+def improvement_pairs(agents: list[str]) -> list[tuple[str, str]]:
+    """(agent, baseline) pairs among one task's ``agents``: every agent against BASELINE_AGENT, then the
+    IMPROVEMENT_PAIRS present."""
+    pairs = [(a, BASELINE_AGENT) for a in agents if a != BASELINE_AGENT and BASELINE_AGENT in agents]
+    return pairs + [(a, b) for a, b in IMPROVEMENT_PAIRS if a in agents and b in agents and (a, b) not in pairs]
+
+
 def improvements(summaries: list["Summary"]) -> list[Improvement]:
-    """P(agent > baseline) for every task holding both agents of an ``IMPROVEMENT_PAIRS`` pair."""
+    """P(agent > baseline), labelled with the agents' names, for every pair of ``improvement_pairs`` on
+    every task."""
     by_key = {(s.task, s.agent): s for s in summaries}
     out = []
     for task in dict.fromkeys(s.task for s in summaries):
-        for agent, baseline, name, base_name in IMPROVEMENT_PAIRS:
-            if (task, agent) in by_key and (task, baseline) in by_key:
-                out.append(probability_of_improvement(task, by_key[task, agent], by_key[task, baseline],
-                                                      f"P({name} > {base_name})"))
+        agents = [s.agent for s in summaries if s.task == task]
+        for agent, baseline in improvement_pairs(agents):
+            out.append(probability_of_improvement(task, by_key[task, agent], by_key[task, baseline],
+                                                  f"P({agent} > {baseline})"))
     return out
 
 
@@ -496,7 +508,7 @@ def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str
 
 
 def improvements_markdown(found: list[Improvement]) -> str:
-    """One line per task and pair: P(REPLAY > PPO) = p [low, high]."""
+    """One line per task and pair: P(sipp_replay > ppo) = p [low, high]."""
     if not found:
         return ""
     lines = ["", "Probability of improvement:", ""]
@@ -638,13 +650,15 @@ def plot_curves(
 
 
 def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path]:
-    """One panel per arena task where every agent has >= MIN_RUNS_FOR_PROFILES runs: the fraction
-    of runs whose final success rate exceeds tau, with rliable's 95% bootstrap bands. -> files."""
+    """One panel per arena task, with every agent that has >= MIN_RUNS_FOR_PROFILES runs there: the
+    fraction of its runs whose final success rate exceeds tau, with rliable's 95% bootstrap bands;
+    the agents with fewer runs are named under the panel. -> files."""
     tasks: dict[str, list[Summary]] = {}
+    too_few: dict[str, list[str]] = {}
     for s in summaries:
         if s.env_kind == "arena":
-            tasks.setdefault(s.task, []).append(s)
-    tasks = {t: group for t, group in tasks.items() if all(len(s.finals) >= MIN_RUNS_FOR_PROFILES for s in group)}
+            enough = len(s.finals) >= MIN_RUNS_FOR_PROFILES
+            (tasks if enough else too_few).setdefault(s.task, []).append(s if enough else s.agent)
     if not tasks:
         return []
     from rliable import library as rly  # here: ~1.4 s (arch, scipy); --help imports this module
@@ -663,10 +677,12 @@ def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path
             ax.plot(taus, profiles[agent], color=colors[agent], label=f"{agent} ({len(scores[agent])} runs)")
             ax.fill_between(taus, bands[agent][0], bands[agent][1], color=colors[agent], alpha=0.2, lw=0)
         ax.set_title(task)
-        ax.set_xlabel(r"final success rate $\tau$")
+        left_out = too_few.get(task)
+        ax.set_xlabel(r"final success rate $\tau$" + (f"\n(fewer than {MIN_RUNS_FOR_PROFILES} runs, not shown: "
+                                                       f"{', '.join(left_out)})" if left_out else ""))
         ax.set_ylim(0, 1.02)
+        ax.legend(loc="upper right", fontsize="small")  # each panel: its agents may differ
     axes[0][0].set_ylabel(r"fraction of runs with final $> \tau$")
-    axes[0][-1].legend(loc="upper right", fontsize="small")
     fig.tight_layout()
     written = []
     for ext in ("png", "svg"):
