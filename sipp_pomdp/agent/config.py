@@ -78,6 +78,8 @@ class PPOConfig(Section):
     """PPO from pixels; "paper" marks the SIPP paper's values for the Animal-AI tasks
     ("Match or Replay", Chaudhary, Behera, Mondal; listed in ARENAS.md)."""
 
+    LEGACY: ClassVar[dict] = {"memory": "none"}  # runs from before ppo.memory were feed-forward
+
     n_steps: int = 128
     """steps per slot per rollout; batch = n_steps x num_envs (ours: CleanRL's Atari value)"""
     gamma: float = 0.99
@@ -109,6 +111,9 @@ class PPOConfig(Section):
     """normalise advantages per minibatch (CleanRL)"""
     reward_clip: float | None = None
     """clip extrinsic rewards to [-c, c] for learning only (logged scores stay raw); null = raw (binary tasks)"""
+    memory: str = "none"
+    """a recurrent core between the CNN and the heads: none, gru or lstm (CleanRL ppo_atari_lstm.py;
+    sipp_pomdp.agent.memory); minibatches are then whole env sequences"""
 
 
 @dataclass(frozen=True)
@@ -210,6 +215,8 @@ def validate_agent(agent: dict, num_envs: int) -> None:
         raise ConfigError(f"replay.draw must be 'episode', got {draw!r}")
     if replay.get("ties", "newest") not in TIES:
         raise ConfigError(f"replay.ties must be one of {', '.join(TIES)}, got {replay['ties']!r}")
+    if ppo.get("memory", "none") not in ("none", "gru", "lstm"):
+        raise ConfigError(f"ppo.memory must be none, gru or lstm, got {ppo['memory']!r}")
     if replay["logp"] not in ("current", "zero"):
         raise ConfigError(f"replay.logp must be 'current' or 'zero', got {replay['logp']!r}")
     if replay["buffer_size"] < 1:

@@ -17,6 +17,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from sipp_pomdp.agent.memory import RecurrentCore
 from sipp_pomdp.agent.precision import autocast
 
 
@@ -53,11 +54,11 @@ def input_channels(obs_shape: tuple[int, ...]) -> int:
 
 
 class ActorCritic(nn.Module):
-    """Nature CNN trunk -> 512 features -> policy logits, extrinsic value
-    and (``intrinsic_value=True``) an intrinsic value for RND."""
+    """Nature CNN trunk -> 512 features [-> a GRU or LSTM cell, ``memory``] -> policy logits,
+    extrinsic value and (``intrinsic_value=True``) an intrinsic value for RND."""
 
     def __init__(self, obs_shape: tuple[int, ...], num_actions: int, intrinsic_value: bool = False,
-                 channels_last: bool = True, precision: str = "fp32"):
+                 channels_last: bool = True, precision: str = "fp32", memory: str = "none"):
         super().__init__()
         self.precision = precision  # fp32 | bf16: the trunk's autocast (sipp_pomdp.agent.precision)
         self.obs_shape = tuple(int(d) for d in obs_shape)
@@ -68,6 +69,7 @@ class ActorCritic(nn.Module):
         self.policy = layer_init(nn.Linear(512, self.num_actions), std=0.01)
         self.value = layer_init(nn.Linear(512, 1), std=1.0)
         self.value_int = layer_init(nn.Linear(512, 1), std=1.0) if intrinsic_value else None
+        self.core = RecurrentCore(memory) if memory != "none" else None  # sipp_pomdp.agent.memory
         if channels_last:
             self.to(memory_format=torch.channels_last)
 
@@ -112,12 +114,37 @@ class ActorCritic(nn.Module):
         Under bf16 only the trunk runs in bfloat16; the heads take its features
         as float32, so logits (and so log-probabilities and PPO's ratios) keep
         fp32 resolution."""
+        if self.core is not None:
+            raise TypeError("a recurrent model (ppo.memory) steps with step(obs, hidden), not forward(obs)")
+        return self.heads(self.features(obs, arranged))
+
+    def features(self, obs, arranged: bool = False) -> torch.Tensor:
+        """The trunk's 512 features, float32 (the trunk itself under the precision's autocast)."""
         x = self.preprocess(obs, arranged)
         with autocast(self.precision, self.device):
             hidden = self.trunk(x)
-        hidden = hidden.float()
+        return hidden.float()
+
+    def heads(self, hidden: torch.Tensor):
+        """Features (B, 512) -> (logits, value, intrinsic value or None)."""
         value_int = self.value_int(hidden).squeeze(-1) if self.value_int is not None else None
         return self.policy(hidden), self.value(hidden).squeeze(-1), value_int
+
+    def step(self, obs, hidden: torch.Tensor | None, arranged: bool = False):
+        """-> (logits, value, intrinsic value or None, new hidden or None): ``forward`` for any
+        model, one recurrent step where there is a core (``hidden``: (B, core.hidden_size))."""
+        if self.core is None:
+            return (*self.heads(self.features(obs, arranged)), None)
+        out, new_hidden = self.core.step(self.features(obs, arranged), hidden.to(self.device))
+        return (*self.heads(out), new_hidden)
+
+    def sequence(self, obs, stored: torch.Tensor, starts: torch.Tensor):
+        """Arranged obs of L x m samples (t-major) -> the heads' outputs for the L x m samples,
+        running the core along each of the m sequences (sipp_pomdp.agent.memory)."""
+        length, m = starts.shape
+        features = self.features(obs, arranged=True).reshape(length, m, -1)
+        out = self.core.sequence(features, stored, starts)
+        return self.heads(out.reshape(length * m, -1))
 
 
 def gumbel_argmax(logits: np.ndarray, rngs: list[np.random.Generator]) -> np.ndarray:
@@ -128,28 +155,47 @@ def gumbel_argmax(logits: np.ndarray, rngs: list[np.random.Generator]) -> np.nda
 
 
 class Policy:
-    """A trained actor for evaluation and video: uint8 stacks in, actions out."""
+    """A trained actor for evaluation and video: uint8 stacks in, actions out. A recurrent
+    model keeps a hidden state per env slot (``slots`` of ``act``), from zero after ``reset``."""
 
     def __init__(self, model: ActorCritic):
         self.model = model.eval()
+        self.hidden: dict[int, torch.Tensor] = {}
+
+    @property
+    def recurrent(self) -> bool:
+        return self.model.core is not None
+
+    def reset(self, slot: int = 0) -> None:
+        """Slot ``slot`` starts an episode: its hidden state goes back to zero."""
+        self.hidden.pop(slot, None)
 
     @property
     def obs_shape(self) -> tuple[int, ...]:
         return self.model.obs_shape
 
     @torch.inference_mode()
-    def logits(self, obs) -> np.ndarray:
-        logits, _, _ = self.model(obs)
+    def logits(self, obs, slots: list[int] | None = None) -> np.ndarray:
+        if not self.recurrent:
+            logits, _, _ = self.model(obs)
+            return logits.float().cpu().numpy()
+        slots = list(range(len(obs))) if slots is None else list(slots)
+        zero = self.model.core.zeros(1, self.model.device)[0]
+        hidden = torch.stack([self.hidden.get(k, zero) for k in slots])
+        logits, _, _, new_hidden = self.model.step(obs, hidden)
+        for k, h in zip(slots, new_hidden):
+            self.hidden[k] = h
         return logits.float().cpu().numpy()
 
-    def act(self, obs, deterministic: bool = False, rngs: list[np.random.Generator] | None = None) -> np.ndarray:
+    def act(self, obs, deterministic: bool = False, rngs: list[np.random.Generator] | None = None,
+            slots: list[int] | None = None) -> np.ndarray:
         """Actions for a batch of stacks as the vector env gives them.
 
         ``deterministic`` takes the most probable action; otherwise one action is
         sampled per row, from ``rngs[i]`` when given (reproducible per episode)
         or from torch's global generator.
         """
-        logits = self.logits(obs)
+        logits = self.logits(obs, slots)
         if deterministic:
             return logits.argmax(axis=1)
         if rngs is not None:

@@ -34,6 +34,7 @@ import torch
 from torch.distributions import Categorical
 
 from sipp_pomdp.agent.config import AgentConfig
+from sipp_pomdp.agent.memory import sequence_minibatches
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
@@ -99,13 +100,16 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
              new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor, *,
              clip: float, value_clip: float | None, vf_coef: float, ent_coef: float,
              norm_adv: bool, new_values_int: torch.Tensor | None = None,
-             returns_int: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+             returns_int: torch.Tensor | None = None,
+             stats_mask: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The clipped surrogate objective as one loss to minimise:
     policy loss - ent_coef * entropy + vf_coef * (value loss [+ intrinsic value loss]).
 
     The extrinsic value loss is clipped by ``value_clip``; RND's intrinsic one
     (given ``new_values_int`` and ``returns_int``) is the plain squared error,
-    as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``)."""
+    as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``). ``stats_mask`` limits approx_kl and
+    clip_fraction to those samples (PPO+D's replayed steps have an old log-probability of 0, so
+    their ratio says nothing of how far the policy moved)."""
     if norm_adv:
         advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
     log_ratio = new_logp - old_logp
@@ -123,12 +127,19 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
             "policy_loss": policy_loss.detach(),
             "value_loss": value_loss.detach(),
             "entropy": entropy_mean.detach(),
-            "approx_kl": ((ratio - 1) - log_ratio).mean(),  # Schulman's unbiased estimator
-            "clip_fraction": ((ratio - 1).abs() > clip).float().mean(),
+            "approx_kl": _masked_mean((ratio - 1) - log_ratio, stats_mask),  # Schulman's unbiased estimator
+            "clip_fraction": _masked_mean(((ratio - 1).abs() > clip).float(), stats_mask),
         }
         if value_loss_int is not None:
             stats["value_loss_int"] = value_loss_int.detach()
     return loss, stats
+
+
+def _masked_mean(x: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
+    """The mean over ``mask`` (all of x without one); NaN where the mask selects nothing."""
+    if mask is None:
+        return x.mean()
+    return x[mask].mean() if mask.any() else torch.tensor(float("nan"))
 
 
 def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
@@ -170,7 +181,9 @@ class PPO:
             raise ValueError(f"precision must be 'fp32' or 'bf16' (resolve 'auto' first), got {precision!r}")
         self.precision = precision  # the trunks' autocast in collection and update alike
         self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg.enabled,
-                                 channels_last=self.device.type == "cpu", precision=precision).to(self.device)
+                                 channels_last=self.device.type == "cpu", precision=precision,
+                                 memory=self.cfg.memory).to(self.device)
+        self.core = self.model.core  # the recurrent core, or None (sipp_pomdp.agent.memory)
         params = list(self.model.parameters())
         self.rnd = self.reward_normalizer = None
         rnd_frame_shape = None
@@ -184,7 +197,8 @@ class PPO:
         self.params = params
         # fused Adam: one kernel over all parameters (measured here: 6 ms a step vs 32 ms unfused on CPU)
         self.optimizer = torch.optim.Adam(params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
-        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape)
+        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape,
+                                      hidden_size=self.core.hidden_size if self.core is not None else 0)
 
         self.rng = np.random.default_rng(seed)  # replay decisions and RND's random warm-up actions
         self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng)
@@ -202,6 +216,10 @@ class PPO:
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
         self.next_value = self.next_value_int = None
+        if self.core is not None:  # each slot's two streams: its live episode and its replay
+            self.live_hidden = self.core.zeros(self.num_envs)
+            self.replay_hidden = self.core.zeros(self.num_envs)
+            self.continuing = np.zeros(self.num_envs, bool)  # the slot's next step continues its last
 
     @property
     def buffer(self):
@@ -224,6 +242,10 @@ class PPO:
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
+        if self.core is not None:  # fresh live episodes: every hidden state starts at zero, replays' too
+            self.live_hidden.zero_()
+            self.replay_hidden.zero_()
+            self.continuing[:] = False
         if self.replay is not None:
             for i in range(self.num_envs):
                 self.replay.start(i, self.live_obs[i])
@@ -249,6 +271,22 @@ class PPO:
             return np.zeros(self.num_envs, bool)
         return np.array([self.replay.replaying(i) for i in range(self.num_envs)])
 
+    def hidden_now(self, replaying: np.ndarray) -> torch.Tensor | None:
+        """(N, H): each slot's hidden state now, its replay's or its live episode's; None without a core."""
+        if self.core is None:
+            return None
+        return torch.where(torch.from_numpy(replaying)[:, None], self.replay_hidden, self.live_hidden)
+
+    def _carry_hidden(self, new_hidden: torch.Tensor, replaying: np.ndarray, ends: np.ndarray) -> None:
+        """After a step: the stream a slot played keeps the core's output, or zero where its episode
+        ended (a new live episode, or the next replay, starts from zero; a paused live episode
+        resumes from its own state)."""
+        new_hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
+        mask = torch.from_numpy(replaying)[:, None]
+        self.replay_hidden = torch.where(mask, new_hidden, self.replay_hidden)
+        self.live_hidden = torch.where(mask, self.live_hidden, new_hidden)
+        self.continuing = ends == 0
+
     def current_obs(self) -> np.ndarray:
         """What each slot observes now: its live obs, or its replay's rebuilt stack."""
         obs = self.live_obs.copy()
@@ -273,7 +311,10 @@ class PPO:
         for t in range(s.n_steps):
             replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
-            logits, value, value_int = self.model(s.obs[t])
+            hidden = self.hidden_now(replaying)
+            if hidden is not None:
+                s.hidden[t], s.starts[t] = hidden, torch.from_numpy(~self.continuing)
+            logits, value, value_int, new_hidden = self.model.step(s.obs[t], hidden)
             dist = Categorical(logits=logits)
             actions = dist.sample()
             if replaying.any():
@@ -320,14 +361,19 @@ class PPO:
                     truncated_finals.append((i, final_obs))
             if truncated_finals:  # cut by the time limit, not terminal: bootstrap from the final obs
                 idx = [i for i, _ in truncated_finals]
-                _, final_values, _ = self.model(torch.from_numpy(np.stack([o for _, o in truncated_finals])))
+                final_hidden = new_hidden[idx] if new_hidden is not None else None  # the state after step t
+                _, final_values, _, _ = self.model.step(torch.from_numpy(np.stack([o for _, o in truncated_finals])),
+                                                        final_hidden)
                 rewards[idx] += gamma * final_values.cpu().numpy()
+            if new_hidden is not None:
+                self._carry_hidden(new_hidden, replaying, ends)
             s.rewards[t] = torch.from_numpy(rewards)
             s.ends[t] = torch.from_numpy(ends)
             if self.rnd is not None:
                 s.next_frames[t] = torch.from_numpy(self._last_frame(np.stack(next_obs_for_rnd)))
 
-        _, self.next_value, next_value_int = self.model(torch.from_numpy(self.current_obs()))
+        _, self.next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()),
+                                                                self.hidden_now(self.replaying()))
         self.next_value = self.next_value.cpu()
         self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
         stats = {}
@@ -391,15 +437,17 @@ class PPO:
         batch = self.storage.flat(self.device)
         n = batch["actions"].shape[0]
         if cfg.minibatches > n:
-            raise ValueError(f"ppo.minibatches={cfg['minibatches']} exceeds the batch of {n} samples")
+            raise ValueError(f"ppo.minibatches={cfg.minibatches} exceeds the batch of {n} samples")
         torch.set_num_threads(self.update_threads)
         obs = self.model.arrange(batch["obs"])  # once, not once per minibatch and epoch (networks.py)
         self.model.train()
         totals: dict[str, float] = {}
         updates = 0
+        live_only = batch["replayed"].logical_not() if self.replay is not None and self.replay.zero_logp else None
         for _ in range(cfg.epochs):
-            for idx in torch.randperm(n, device=self.device).tensor_split(cfg.minibatches):
-                logits, new_values, new_values_int = self.model(obs[idx], arranged=True)
+            for idx in self._minibatches(n):
+                logits, new_values, new_values_int = self._minibatch_forward(obs, batch, idx)
+                idx = idx.flatten()  # a recurrent minibatch's (L, m) sequences, t-major
                 dist = Categorical(logits=logits)
                 loss, stats = ppo_loss(
                     dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
@@ -407,7 +455,8 @@ class PPO:
                     clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
                     ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
                     new_values_int=new_values_int,
-                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None)
+                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None,
+                    stats_mask=live_only[idx] if live_only is not None else None)
                 if self.rnd is not None:
                     rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg.update_proportion)
                     loss = loss + rnd_loss
@@ -426,6 +475,18 @@ class PPO:
         out["explained_variance"] = explained_variance(self.storage.values.flatten(), self.storage.returns.flatten())
         return out
 
+    def _minibatches(self, n: int) -> list[torch.Tensor]:
+        """One epoch's minibatches: random samples, or with a core whole env sequences (memory.py)."""
+        if self.core is None:
+            return list(torch.randperm(n, device=self.device).tensor_split(self.cfg.minibatches))
+        return [i.to(self.device) for i in sequence_minibatches(self.cfg.n_steps, self.num_envs, self.cfg.minibatches)]
+
+    def _minibatch_forward(self, obs: torch.Tensor, batch: dict, idx: torch.Tensor):
+        """The network's outputs for a minibatch's samples (flattened t-major for sequences)."""
+        if self.core is None:
+            return self.model(obs[idx], arranged=True)
+        return self.model.sequence(obs[idx.flatten()], batch["hidden"][idx], batch["starts"][idx])
+
     # ------------------------------------------------------------------ checkpoints
 
     def state_dict(self) -> dict:
@@ -441,6 +502,9 @@ class PPO:
         }
         if self.replay is not None:
             state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
+        if self.core is not None:  # PPO.start zeroes them (a resumed run's episodes restart)
+            state["hidden"] = {"live": self.live_hidden.clone(), "replay": self.replay_hidden.clone(),
+                               "continuing": torch.from_numpy(self.continuing.copy())}
         if self.rnd is not None:
             state["rnd"] = self.rnd.state_dict()
             normalizer = self.reward_normalizer.state_dict()
@@ -457,6 +521,10 @@ class PPO:
         torch.set_rng_state(state["torch_rng"])
         if self.replay is not None:  # a checkpoint from before replays were saved has the buffer alone
             self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
+        if self.core is not None and "hidden" in state:
+            self.live_hidden = state["hidden"]["live"].clone()
+            self.replay_hidden = state["hidden"]["replay"].clone()
+            self.continuing = state["hidden"]["continuing"].numpy().copy()
         if self.rnd is not None:
             self.rnd.load_state_dict(state["rnd"])
             normalizer = dict(state["reward_normalizer"])

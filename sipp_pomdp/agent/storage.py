@@ -11,7 +11,7 @@ class RolloutStorage:
     marks steps REPLAY played back from the imitation buffer."""
 
     def __init__(self, n_steps: int, num_envs: int, obs_shape: tuple[int, ...],
-                 rnd_frame_shape: tuple[int, ...] | None = None):
+                 rnd_frame_shape: tuple[int, ...] | None = None, hidden_size: int = 0):
         shape = (n_steps, num_envs)
         self.n_steps, self.num_envs = n_steps, num_envs
         self.obs = torch.zeros(shape + tuple(obs_shape), dtype=torch.uint8)
@@ -23,6 +23,10 @@ class RolloutStorage:
         self.replayed = torch.zeros(shape, dtype=torch.bool)
         self.advantages = torch.zeros(shape)
         self.returns = torch.zeros(shape)
+        self.recurrent = hidden_size > 0
+        if self.recurrent:  # the hidden state each step's forward started from (sipp_pomdp.agent.memory)
+            self.hidden = torch.zeros(shape + (hidden_size,))
+            self.starts = torch.zeros(shape, dtype=torch.bool)  # True: not the previous step's output
         self.intrinsic = rnd_frame_shape is not None
         if self.intrinsic:
             self.next_frames = torch.zeros(shape + tuple(rnd_frame_shape), dtype=torch.uint8)  # RND's input
@@ -30,12 +34,14 @@ class RolloutStorage:
             self.rewards_int = torch.zeros(shape)
             self.returns_int = torch.zeros(shape)
 
-    FLAT_FIELDS = ("obs", "actions", "logprobs", "values", "advantages", "returns")
+    FLAT_FIELDS = ("obs", "actions", "logprobs", "values", "advantages", "returns", "replayed")
     FLAT_FIELDS_INT = ("next_frames", "values_int", "returns_int")
+    FLAT_FIELDS_MEMORY = ("hidden", "starts")
 
     def flat(self, device: torch.device | str = "cpu") -> dict[str, torch.Tensor]:
         """The batch with [t, slot] merged into one sample axis, on ``device``."""
-        names = self.FLAT_FIELDS + (self.FLAT_FIELDS_INT if self.intrinsic else ())
+        names = (self.FLAT_FIELDS + (self.FLAT_FIELDS_INT if self.intrinsic else ())
+                 + (self.FLAT_FIELDS_MEMORY if self.recurrent else ()))
         out = {}
         for name in names:
             x = getattr(self, name)

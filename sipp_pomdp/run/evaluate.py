@@ -114,8 +114,12 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
     lengths = np.zeros(len(envs), dtype=np.int64)
     next_episode = 0
 
+    recurrent = getattr(policy, "recurrent", False)  # a hidden state per slot, zero at each episode's start
+
     def begin(i: int) -> None:
         nonlocal next_episode
+        if recurrent:
+            policy.reset(i)
         slot_episode[i] = next_episode
         if next_episode < episodes:
             obs[i], _ = envs[i].reset(seed=seeds[next_episode])
@@ -129,8 +133,9 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
             begin(i)
         while any(k < episodes for k in slot_episode):
             active = [i for i, k in enumerate(slot_episode) if k < episodes]
+            extra = {"slots": active} if recurrent else {}
             actions = policy.act(np.stack([obs[i] for i in active]), deterministic=deterministic,
-                                 rngs=[rngs[i] for i in active])
+                                 rngs=[rngs[i] for i in active], **extra)
             for i, action in zip(active, actions):
                 obs[i], reward, terminated, truncated, info = envs[i].step(int(action))
                 returns[i] += reward

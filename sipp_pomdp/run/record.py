@@ -270,6 +270,8 @@ def record_episode(env, policy, seed: int, writer: Mp4Writer, kind: str, episode
                    hold_frames: int = 0) -> EpisodeResult:
     """Play one episode from reset(seed) and write one frame per step (plus the reset frame)."""
     frames_before = writer.frames
+    if getattr(policy, "recurrent", False):
+        policy.reset(0)  # a recurrent policy's hidden state starts at zero with the episode
     obs, info = env.reset(seed=seed)
     base = env.unwrapped
     overhead_size = overhead_size or 84 * scale

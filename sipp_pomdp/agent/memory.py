@@ -1,0 +1,98 @@
+"""The recurrent core (``ppo.memory: gru | lstm``) behind one seam, and its hidden states.
+
+A recurrent PPO in the manner of CleanRL's ``ppo_atari_lstm.py``: a GRU or
+LSTM cell between the Nature CNN's 512 features and the heads, updated on
+minibatches of whole env sequences. Where CleanRL multiplies the hidden state
+by (1 - done), this learner has more than one stream per slot: with REPLAY a
+slot pauses its live episode (which keeps its own hidden state) to play a
+stored episode, which runs its own hidden state from zero at its first
+stored step and carries it through the episode, across rollouts. So every
+step stores the hidden state its forward started from, and a flag
+``starts[t]`` that says the state at t is not the output of step t-1 (an
+episode's start, a switch between the replay and the live episode, a
+rollout's first step). The update then runs each sequence from its stored
+state and takes the stored state again at each flagged step, which for a
+single stream is exactly CleanRL's rule (the stored state at an episode
+start is zero).
+
+When there are more minibatches than env slots, each slot's rollout is split
+into equal chunks; a chunk starts from the hidden state stored at its first
+step. A resumed run's live episodes restart, so every hidden state starts at
+zero after ``--resume``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+
+MEMORIES = ("none", "gru", "lstm")
+FEATURES = 512
+
+
+class RecurrentCore(nn.Module):
+    """A GRU or LSTM cell on the trunk's features. The hidden state is one (B, hidden_size)
+    tensor: h for the GRU, h and c side by side for the LSTM."""
+
+    def __init__(self, kind: str, features: int = FEATURES):
+        super().__init__()
+        if kind not in ("gru", "lstm"):
+            raise ValueError(f"ppo.memory must be one of {', '.join(MEMORIES)}, got {kind!r}")
+        self.kind = kind
+        self.features = features
+        self.cell = nn.GRUCell(features, features) if kind == "gru" else nn.LSTMCell(features, features)
+        for name, param in self.cell.named_parameters():  # CleanRL ppo_atari_lstm.py: orthogonal 1.0, bias 0
+            if "bias" in name:
+                nn.init.constant_(param, 0.0)
+            else:
+                nn.init.orthogonal_(param, 1.0)
+
+    @property
+    def hidden_size(self) -> int:
+        return self.features * (2 if self.kind == "lstm" else 1)
+
+    def zeros(self, batch: int, device=None) -> torch.Tensor:
+        return torch.zeros(batch, self.hidden_size, device=device)
+
+    def step(self, x: torch.Tensor, hidden: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """One step: features (B, F) and hidden (B, H) -> (output (B, F), new hidden (B, H))."""
+        if self.kind == "gru":
+            h = self.cell(x, hidden)
+            return h, h
+        h, c = self.cell(x, (hidden[:, :self.features], hidden[:, self.features:]))
+        return h, torch.cat([h, c], dim=1)
+
+    def sequence(self, x: torch.Tensor, stored: torch.Tensor, starts: torch.Tensor) -> torch.Tensor:
+        """Features (L, B, F) of B sequences of L steps -> outputs (L, B, F). ``stored`` (L, B, H)
+        are the hidden states the collection started each step from; at step 0 and wherever
+        ``starts`` (L, B) is set, the stored state is taken instead of the carried one."""
+        hidden = stored[0]
+        outputs = []
+        for t in range(x.shape[0]):
+            if t > 0:
+                hidden = torch.where(starts[t, :, None], stored[t], hidden)
+            out, hidden = self.step(x[t], hidden)
+            outputs.append(out)
+        return torch.stack(outputs)
+
+
+def sequence_minibatches(n_steps: int, num_envs: int, minibatches: int,
+                         generator: torch.Generator | None = None) -> list[torch.Tensor]:
+    """Minibatches of whole env sequences as flat sample indices into the (T, N) rollout
+    flattened t-major (index t * N + i), each (L, m): L steps of m sequences. With more
+    minibatches than slots each slot's rollout is cut into the fewest equal chunks that give
+    every minibatch at least one sequence."""
+    chunks = max(1, math.ceil(minibatches / num_envs))
+    while n_steps % chunks:
+        chunks += 1  # equal chunks: the smallest count >= the one needed that divides n_steps
+    length = n_steps // chunks
+    slots = torch.arange(num_envs).repeat(chunks)            # sequence k: slot k % N, chunk k // N
+    firsts = torch.arange(chunks).repeat_interleave(num_envs) * length
+    order = torch.randperm(len(slots), generator=generator)
+    out = []
+    for group in order.tensor_split(minibatches):
+        t = firsts[group][None, :] + torch.arange(length)[:, None]  # (L, m)
+        out.append(t * num_envs + slots[group][None, :])
+    return out
