@@ -2,6 +2,8 @@
 hidden states zero at episode starts, carried through a replay while the paused live episode keeps
 its own, an update that sees the states the collection saw, and checkpoints."""
 
+import io
+
 import numpy as np
 import pytest
 import torch
@@ -113,19 +115,23 @@ def test_a_replay_runs_its_own_state_from_zero_and_the_paused_live_episode_keeps
 
 
 def test_a_state_dict_round_trip_at_a_rollout_boundary_gives_the_same_next_rollout_and_update():
-    a, b = _ppo(seed=3, **{"ppo.n_steps": 6}), _ppo(seed=3, **{"ppo.n_steps": 6})
-    for ppo in (a, b):
+    a, b = None, None
+    for name in "ab":  # built and run one after the other: each from the same global torch seed
+        ppo = _ppo(seed=3, **{"ppo.n_steps": 6})
+        a, b = (ppo, None) if name == "a" else (a, ppo)
         ppo.collect()
         ppo.compute_advantages()
         ppo.update()
-    assert (a.live_hidden != 0).any()
-    state = a.state_dict()
+    assert (a.live_hidden != 0).any() and torch.equal(a.live_hidden, b.live_hidden)
+    saved = io.BytesIO()
+    torch.save(a.state_dict(), saved)  # as a checkpoint is: the state_dict's tensors are a's own, updated in place
     a.collect()
     a.compute_advantages()
     a.update()
     torch.manual_seed(99)
     c = PPO([lambda: make_stacked(goal=11, max_steps=7)] * 3, _config(**{"ppo.epochs": 1, "ppo.n_steps": 6}), seed=0)
-    c.load_state_dict(state)  # torch's generator too: c samples what a sampled
+    saved.seek(0)
+    c.load_state_dict(torch.load(saved, weights_only=True))  # torch's generator too: c samples what a sampled
     c.envs, c.live_obs = b.envs, b.live_obs  # b's envs are where a's were at the checkpoint
     c.episode_return, c.episode_length = b.episode_return, b.episode_length
     c.collect()
