@@ -243,8 +243,10 @@ class PPO:
         self.episode_return[:] = 0
         self.episode_length[:] = 0
         if self.core is not None:  # fresh live episodes: every hidden state starts at zero, replays' too
-            self.live_hidden.zero_()
-            self.replay_hidden.zero_()
+            # new tensors, not zero_(): after a collect the states are inference tensors
+            # (collect runs under torch.inference_mode), which refuse in-place updates outside it
+            self.live_hidden = self.core.zeros(self.num_envs)
+            self.replay_hidden = self.core.zeros(self.num_envs)
             self.continuing[:] = False
         if self.replay is not None:
             for i in range(self.num_envs):
