@@ -30,7 +30,8 @@ def _ppo(agent="ppo_gru", num_envs=3, seed=0, live_length=7, **sets):
 
 def _demo(length: int) -> Episode:
     frames = np.zeros((length + 1, 84, 84, 3), np.uint8)
-    frames[:, 0, 1, 0] = np.arange(length + 1)
+    frames[:, 10:30, :, 1] = 120  # not all black: a black frame gives the untrained net zero features
+    frames[:, 0, 1, 0] = np.arange(length + 1)  # the stored step, to find a replay's first one
     rewards = np.zeros(length, np.float32)
     rewards[-1] = 1.0
     return Episode(frames=frames, actions=np.arange(length, dtype=np.int64) % 9, rewards=rewards, terminated=True)
@@ -89,60 +90,114 @@ def test_hidden_states_are_zero_at_episode_starts_and_the_update_sees_the_collec
     assert np.isfinite(stats["loss"])
 
 
+def _next_state(ppo, obs: torch.Tensor, hidden: torch.Tensor) -> torch.Tensor:
+    """The core's state after one step from ``hidden`` on the stack ``obs``, recomputed."""
+    with torch.no_grad():
+        return ppo.model.step(obs[None], hidden[None])[3][0].cpu()
+
+
 def test_a_replay_runs_its_own_state_from_zero_and_the_paused_live_episode_keeps_its_own():
+    """A stored episode of 12 steps in rollouts of 10 (so replays cross rollout boundaries), live
+    episodes of 5. A replay's first stored step starts from zero; every later step of it, across
+    a rollout boundary too, starts from the core's output of its previous step; when the slot
+    goes back live, the live episode resumes from the state it had when it paused (zero: a slot
+    pauses only at its live episode's reset), not from the replay's."""
     ppo = _ppo("sipp_replay_gru", num_envs=2, seed=1, live_length=5, **{"ppo.n_steps": 10, "replay.prob": 0.9})
     assert ppo.buffer.add(_demo(12))
-    seen_replay_start = seen_resume = 0
-    last_live = [None, None]  # a slot's live state when its live episode paused
+    seen = {"replay start": 0, "carried": 0, "carried across rollouts": 0, "live resumed": 0}
+    previous = None  # the last step of the previous rollout: (obs, hidden, replayed, ended) per slot
     for _ in range(6):
         ppo.collect()
         s = ppo.storage
         for i in range(2):
             for t in range(10):
-                if s.replayed[t, i] and (t == 0 or not s.replayed[t - 1, i]) and int(s.obs[t, i, -1, 0, 1, 0]) == 0:
-                    assert (s.hidden[t, i] == 0).all() and (t == 0 or s.starts[t, i])  # a replay's first step
-                    seen_replay_start += 1
-                if t and s.replayed[t - 1, i] and not s.replayed[t, i] and s.ends[t - 1, i]:
-                    assert s.starts[t, i]  # back to the paused live episode: its stored state, not the replay's
-                    if last_live[i] is not None:
-                        torch.testing.assert_close(s.hidden[t, i], last_live[i])
-                        seen_resume += 1
-                if t < 9 and not s.replayed[t, i] and s.replayed[t + 1, i]:
-                    last_live[i] = None if s.ends[t, i] else "unknown"
-    assert seen_replay_start >= 2
+                if t:
+                    before = s.obs[t - 1, i], s.hidden[t - 1, i], bool(s.replayed[t - 1, i]), bool(s.ends[t - 1, i])
+                elif previous is not None:
+                    before = previous[i]
+                else:
+                    continue
+                obs, hidden, replayed, ended = before
+                if s.replayed[t, i] and int(s.obs[t, i, -1, 0, 1, 0]) == 0:  # a replay's first stored step
+                    assert ended and s.starts[t, i] and (s.hidden[t, i] == 0).all()
+                    seen["replay start"] += 1
+                elif s.replayed[t, i]:  # later steps of a replay carry its own state
+                    assert replayed and not ended and not s.starts[t, i]
+                    torch.testing.assert_close(s.hidden[t, i], _next_state(ppo, obs, hidden), rtol=1e-4, atol=1e-5)
+                    seen["carried"] += 1
+                    seen["carried across rollouts"] += t == 0
+                elif replayed:  # back to the paused live episode: its own state, zero, not the replay's
+                    assert ended and s.starts[t, i] and (s.hidden[t, i] == 0).all()
+                    assert (_next_state(ppo, obs, hidden) != 0).any()  # what carrying the replay's would give
+                    seen["live resumed"] += 1
+        previous = [(s.obs[-1, i].clone(), s.hidden[-1, i].clone(), bool(s.replayed[-1, i]), bool(s.ends[-1, i]))
+                    for i in range(2)]  # clones: the next rollout overwrites the storage
+    assert all(n >= 1 for n in seen.values()), seen
     stats = ppo.update()
     assert np.isfinite(stats["loss"])
 
 
+def _iterate(ppo) -> dict:
+    ppo.collect()
+    ppo.compute_advantages()
+    return ppo.update()
+
+
+def _replay_gru(seed: int) -> PPO:
+    """A REPLAY run with a GRU whose first rollout (6 steps) ends with replays in progress (live
+    episodes of 5 steps, replay.prob 0.5, one 12-step episode stored) and live episodes mid-way."""
+    ppo = _ppo("sipp_replay_gru", seed=seed, live_length=5, **{"ppo.n_steps": 6, "replay.prob": 0.5})
+    assert ppo.buffer.add(_demo(12))
+    return ppo
+
+
 def test_a_state_dict_round_trip_at_a_rollout_boundary_gives_the_same_next_rollout_and_update():
-    a, b = None, None
-    for name in "ab":  # built and run one after the other: each from the same global torch seed
-        ppo = _ppo(seed=3, **{"ppo.n_steps": 6})
-        a, b = (ppo, None) if name == "a" else (a, ppo)
-        ppo.collect()
-        ppo.compute_advantages()
-        ppo.update()
-    assert (a.live_hidden != 0).any() and torch.equal(a.live_hidden, b.live_hidden)
+    """Saved at a rollout boundary with replays and live episodes mid-way, and loaded into a
+    new PPO beside the same envs, the next rollout (actions, values, the stored hidden states)
+    and update (parameters) are bitwise those of the run that went on. Then, as --resume does
+    (load, then start: fresh live episodes), every stored hidden state starts at zero."""
+    a, b = _replay_gru(seed=3), None
+    _iterate(a)
+    b = _replay_gru(seed=3)  # a's twin, built and run after it from the same seeds: its envs are where a's are
+    _iterate(b)
+    assert a.replaying().any() and not a.replaying().all()
+    assert (a.hidden[torch.from_numpy(a.replaying())] != 0).any()  # a replay's own state, mid-way
+    assert (a.hidden[torch.from_numpy(~a.replaying())] != 0).any()  # a live episode's, mid-way
+    assert torch.equal(a.hidden, b.hidden)
     saved = io.BytesIO()
     torch.save(a.state_dict(), saved)  # as a checkpoint is: the state_dict's tensors are a's own, updated in place
-    a.collect()
-    a.compute_advantages()
-    a.update()
-    torch.manual_seed(99)
-    c = PPO([lambda: make_stacked(goal=11, max_steps=7)] * 3, _config(**{"ppo.epochs": 1, "ppo.n_steps": 6}), seed=0)
-    saved.seek(0)
-    c.load_state_dict(torch.load(saved, weights_only=True))  # torch's generator too: c samples what a sampled
+    a_stats = _iterate(a)
+
+    def loaded() -> PPO:
+        torch.manual_seed(99)  # another global generator and other initial weights: load_state_dict restores both
+        ppo = PPO([lambda: make_stacked(goal=11, max_steps=5)] * 3,
+                  _config("sipp_replay_gru", **{"ppo.epochs": 1, "ppo.n_steps": 6, "replay.prob": 0.5}), seed=0)
+        saved.seek(0)
+        ppo.load_state_dict(torch.load(saved, weights_only=True))
+        return ppo
+
+    c = loaded()
+    c.envs.close()
     c.envs, c.live_obs = b.envs, b.live_obs  # b's envs are where a's were at the checkpoint
     c.episode_return, c.episode_length = b.episode_return, b.episode_length
-    c.collect()
-    c.compute_advantages()
-    c.update()
-    assert torch.equal(a.storage.actions, c.storage.actions)
-    torch.testing.assert_close(a.storage.values, c.storage.values)
+    c.replay.recorders = b.replay.recorders  # the live episodes' recordings (not checkpointed: they restart)
+    c_stats = _iterate(c)
+    assert c.storage.replayed.any() and not c.storage.replayed.all()
+    for name in ("actions", "values", "logprobs", "hidden", "starts", "replayed"):
+        assert torch.equal(getattr(a.storage, name), getattr(c.storage, name)), name
     for pa, pc in zip(a.model.parameters(), c.model.parameters()):
-        torch.testing.assert_close(pa, pc)
-    c.start([7, 8, 9])  # as --resume does: fresh live episodes
-    assert (c.live_hidden == 0).all() and (c.replay_hidden == 0).all()
+        assert torch.equal(pa, pc)
+    assert a_stats == c_stats
+    a.close()
+    c.close()
+
+    resumed = loaded()  # --resume: load, then start fresh live episodes (the replays in progress go on)
+    resumed.start([7, 8, 9])
+    assert (resumed.hidden == 0).all() and resumed.replaying().any()
+    resumed.collect()
+    assert (resumed.storage.hidden[0] == 0).all() and resumed.storage.starts[0].all()
+    assert (resumed.storage.hidden[1] != 0).any()  # and carried from there
+    resumed.close()
 
 
 def test_a_recurrent_policy_keeps_a_state_per_slot_and_resets_it():

@@ -1,24 +1,27 @@
-"""The recurrent core (``ppo.memory: gru | lstm``) behind one seam, and its hidden states.
+"""The recurrent core (``ppo.memory: gru | lstm``) behind one seam.
 
 A recurrent PPO in the manner of CleanRL's ``ppo_atari_lstm.py``: a GRU or
 LSTM cell between the Nature CNN's 512 features and the heads, updated on
-minibatches of whole env sequences. Where CleanRL multiplies the hidden state
-by (1 - done), this learner has more than one stream per slot: with REPLAY a
-slot pauses its live episode (which keeps its own hidden state) to play a
-stored episode, which runs its own hidden state from zero at its first
-stored step and carries it through the episode, across rollouts. So every
-step stores the hidden state its forward started from, and a flag
-``starts[t]`` that says the state at t is not the output of step t-1 (an
-episode's start, a switch between the replay and the live episode, a
-rollout's first step). The update then runs each sequence from its stored
-state and takes the stored state again at each flagged step, which for a
-single stream is exactly CleanRL's rule (the stored state at an episode
-start is zero).
+minibatches of whole env sequences, the hidden state carried from step to
+step and multiplied by (1 - done) at every episode's end. PPO+D's recurrent
+policy (compsciencelab/pytorchrl) carries it the same way through its demos.
+
+With REPLAY one state per slot is enough, and this is why: a slot starts a
+replay only at an episode boundary (replay.py), so its paused live episode
+is always at its first step, whose own state is zero; the replay then runs
+its own state from zero at its first stored step, carries it through the
+episode, across rollout boundaries, and its end zeroes it again for the live
+episode that resumes (or the next replay). Each step stores the state its
+forward started from and a flag ``starts[t]``, an episode's first step
+(stored state zero); the update runs each sequence from its first stored
+state and takes the stored state again at each flagged step, which is
+CleanRL's (1 - done) rule.
 
 When there are more minibatches than env slots, each slot's rollout is split
 into equal chunks; a chunk starts from the hidden state stored at its first
 step. A resumed run's live episodes restart, so every hidden state starts at
-zero after ``--resume``.
+zero after ``--resume``, a replay restored in progress included (its next
+step is flagged as a start).
 """
 
 from __future__ import annotations

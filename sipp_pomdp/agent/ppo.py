@@ -216,10 +216,10 @@ class PPO:
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
         self.next_value = self.next_value_int = None
-        if self.core is not None:  # each slot's two streams: its live episode and its replay
-            self.live_hidden = self.core.zeros(self.num_envs)
-            self.replay_hidden = self.core.zeros(self.num_envs)
-            self.continuing = np.zeros(self.num_envs, bool)  # the slot's next step continues its last
+        # the recurrent core's state per slot, or None (sipp_pomdp.agent.memory); checkpointed, and
+        # zeroed by start, since a resumed run's episodes restart
+        self.hidden = self.core.zeros(self.num_envs) if self.core is not None else None
+        self.episode_start = np.ones(self.num_envs, bool)  # the slot's next step begins an episode
 
     @property
     def buffer(self):
@@ -242,12 +242,11 @@ class PPO:
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
-        if self.core is not None:  # fresh live episodes: every hidden state starts at zero, replays' too
-            # new tensors, not zero_(): after a collect the states are inference tensors
-            # (collect runs under torch.inference_mode), which refuse in-place updates outside it
-            self.live_hidden = self.core.zeros(self.num_envs)
-            self.replay_hidden = self.core.zeros(self.num_envs)
-            self.continuing[:] = False
+        if self.core is not None:  # fresh live episodes, a restored replay too: every state from zero
+            # a new tensor, not zero_(): after a collect the state is an inference tensor
+            # (collect runs under torch.inference_mode), which refuses in-place updates outside it
+            self.hidden = self.core.zeros(self.num_envs)
+        self.episode_start[:] = True
         if self.replay is not None:
             for i in range(self.num_envs):
                 self.replay.start(i, self.live_obs[i])
@@ -273,22 +272,6 @@ class PPO:
             return np.zeros(self.num_envs, bool)
         return np.array([self.replay.replaying(i) for i in range(self.num_envs)])
 
-    def hidden_now(self, replaying: np.ndarray) -> torch.Tensor | None:
-        """(N, H): each slot's hidden state now, its replay's or its live episode's; None without a core."""
-        if self.core is None:
-            return None
-        return torch.where(torch.from_numpy(replaying)[:, None], self.replay_hidden, self.live_hidden)
-
-    def _carry_hidden(self, new_hidden: torch.Tensor, replaying: np.ndarray, ends: np.ndarray) -> None:
-        """After a step: the stream a slot played keeps the core's output, or zero where its episode
-        ended (a new live episode, or the next replay, starts from zero; a paused live episode
-        resumes from its own state)."""
-        new_hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
-        mask = torch.from_numpy(replaying)[:, None]
-        self.replay_hidden = torch.where(mask, new_hidden, self.replay_hidden)
-        self.live_hidden = torch.where(mask, self.live_hidden, new_hidden)
-        self.continuing = ends == 0
-
     def current_obs(self) -> np.ndarray:
         """What each slot observes now: its live obs, or its replay's rebuilt stack."""
         obs = self.live_obs.copy()
@@ -313,10 +296,9 @@ class PPO:
         for t in range(s.n_steps):
             replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
-            hidden = self.hidden_now(replaying)
-            if hidden is not None:
-                s.hidden[t], s.starts[t] = hidden, torch.from_numpy(~self.continuing)
-            logits, value, value_int, new_hidden = self.model.step(s.obs[t], hidden)
+            if self.hidden is not None:  # the state this step starts from, for the update (memory.py)
+                s.hidden[t], s.starts[t] = self.hidden, torch.from_numpy(self.episode_start)
+            logits, value, value_int, new_hidden = self.model.step(s.obs[t], self.hidden)
             dist = Categorical(logits=logits)
             actions = dist.sample()
             if replaying.any():
@@ -367,15 +349,15 @@ class PPO:
                 _, final_values, _, _ = self.model.step(torch.from_numpy(np.stack([o for _, o in truncated_finals])),
                                                         final_hidden)
                 rewards[idx] += gamma * final_values.cpu().numpy()
-            if new_hidden is not None:
-                self._carry_hidden(new_hidden, replaying, ends)
+            if new_hidden is not None:  # memory.py: carried, from zero after an episode's end, live or replayed
+                self.hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
+                self.episode_start = ends > 0
             s.rewards[t] = torch.from_numpy(rewards)
             s.ends[t] = torch.from_numpy(ends)
             if self.rnd is not None:
                 s.next_frames[t] = torch.from_numpy(self._last_frame(np.stack(next_obs_for_rnd)))
 
-        _, self.next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()),
-                                                                self.hidden_now(self.replaying()))
+        _, self.next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()), self.hidden)
         self.next_value = self.next_value.cpu()
         self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
         stats = {}
@@ -504,9 +486,9 @@ class PPO:
         }
         if self.replay is not None:
             state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
-        if self.core is not None:  # PPO.start zeroes them (a resumed run's episodes restart)
-            state["hidden"] = {"live": self.live_hidden.clone(), "replay": self.replay_hidden.clone(),
-                               "continuing": torch.from_numpy(self.continuing.copy())}
+        if self.core is not None:  # for a round trip in one process; PPO.start zeroes it (--resume)
+            state["hidden"] = {"state": self.hidden.clone(),
+                               "episode_start": torch.from_numpy(self.episode_start.copy())}
         if self.rnd is not None:
             state["rnd"] = self.rnd.state_dict()
             normalizer = self.reward_normalizer.state_dict()
@@ -524,9 +506,8 @@ class PPO:
         if self.replay is not None:  # a checkpoint from before replays were saved has the buffer alone
             self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
         if self.core is not None and "hidden" in state:
-            self.live_hidden = state["hidden"]["live"].clone()
-            self.replay_hidden = state["hidden"]["replay"].clone()
-            self.continuing = state["hidden"]["continuing"].numpy().copy()
+            self.hidden = state["hidden"]["state"].clone()
+            self.episode_start = state["hidden"]["episode_start"].numpy().copy()
         if self.rnd is not None:
             self.rnd.load_state_dict(state["rnd"])
             normalizer = dict(state["reward_normalizer"])

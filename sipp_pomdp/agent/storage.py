@@ -26,7 +26,7 @@ class RolloutStorage:
         self.recurrent = hidden_size > 0
         if self.recurrent:  # the hidden state each step's forward started from (sipp_pomdp.agent.memory)
             self.hidden = torch.zeros(shape + (hidden_size,))
-            self.starts = torch.zeros(shape, dtype=torch.bool)  # True: not the previous step's output
+            self.starts = torch.zeros(shape, dtype=torch.bool)  # True: an episode's first step (stored state zero)
         self.intrinsic = rnd_frame_shape is not None
         if self.intrinsic:
             self.next_frames = torch.zeros(shape + tuple(rnd_frame_shape), dtype=torch.uint8)  # RND's input
