@@ -225,6 +225,43 @@ def test_replay_logp_zero_gives_replayed_actions_probability_one():
     assert torch.all(s.logprobs[~s.replayed] < 0.0)
 
 
+def test_stats_mask_limits_approx_kl_and_clip_fraction_to_its_samples():
+    new_logp = torch.log(torch.tensor([0.5, 0.2, 0.3]))
+    old_logp = torch.log(torch.tensor([0.4, 0.2, 1.0]))  # ratios 1.25, 1 and (logp zero) 0.3
+    args = dict(advantages=torch.ones(3), entropy=torch.zeros(3), new_values=torch.zeros(3),
+                old_values=torch.zeros(3), returns=torch.zeros(3), clip=0.15, value_clip=None,
+                vf_coef=0.5, ent_coef=0.0, norm_adv=False)
+    loss_all, all_ = ppo_loss(new_logp, old_logp, **args)
+    loss_live, live = ppo_loss(new_logp, old_logp, **args, stats_mask=torch.tensor([True, True, False]))
+    assert live["clip_fraction"].item() == pytest.approx(0.5)  # 1.25 of 1.25 and 1; all three: 2 of 3
+    assert all_["clip_fraction"].item() == pytest.approx(2 / 3)
+    kl = lambda r: (r - 1) - np.log(r)  # noqa: E731
+    assert live["approx_kl"].item() == pytest.approx((kl(1.25) + kl(1.0)) / 2, rel=1e-5)  # float32
+    assert all_["approx_kl"].item() == pytest.approx((kl(1.25) + kl(1.0) + kl(0.3)) / 3, rel=1e-5)
+    assert loss_live.item() == loss_all.item()  # the mask is for the statistics only
+
+
+@pytest.mark.parametrize("logp", ["zero", "current"])
+def test_ppo_d_logs_approx_kl_and_clip_fraction_over_live_steps_only(logp):
+    """One minibatch, one epoch: the statistics come from the forward before the only gradient
+    step, so over live steps the ratio is 1 (approx_kl about 0, no clipping). With logp: zero a
+    replayed step's ratio is pi(a|s), about 1/9 here: counted, it would clip about the replayed
+    share of the batch."""
+    torch.manual_seed(2)
+    cfg = resolve_config("ppo_d", "arena", "goal", 0, sets=[
+        "ppo.n_steps=40", "ppo.minibatches=1", "ppo.epochs=1", "replay.prob=0.5", f"replay.logp={logp}"])["agent"]
+    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=2)
+    ppo.start([0, 1, 2])
+    ppo.collect()
+    ppo.collect()
+    assert ppo.storage.replayed.any() and (~ppo.storage.replayed).any()
+    ppo.compute_advantages()
+    stats = ppo.update()
+    assert stats["clip_fraction"] == 0.0
+    assert abs(stats["approx_kl"]) < 1e-6
+    ppo.close()
+
+
 def test_replayed_stacks_are_the_stacks_the_live_episode_showed():
     """Every replayed observation in the rollout equals a stack the frame-stack
     wrapper produced live: the toy frames carry the step count and start cell."""
