@@ -132,3 +132,25 @@ def test_typed_sections_read_resolved_and_old_configs():
         PPOConfig.from_dict({k: v for k, v in config["agent"]["ppo"].items() if k != "clip"}, "ppo")
     with pytest.raises(ConfigError, match=r"unknown keys \['nope'\]"):
         PPOConfig.from_dict({**config["agent"]["ppo"], "nope": 1})
+    old = {k: v for k, v in config["agent"]["ppo"].items() if k != "memory"}  # from before ppo.memory
+    assert PPOConfig.from_dict(old).memory == "none"
+
+
+PINNED_TARGETS = ("arena goal", "arena goal_tunnel", "arena my/goal_behind_wall.yaml", "atari Gravitar", "atari Pong")
+
+
+def regenerate() -> None:
+    """Rewrite tests/data/resolved_presets.yaml with today's resolve_config: every preset on the
+    pinned targets, then the pinned keys with options, as before. For a change that is meant to
+    change resolved configs (a new field or preset): run `python tests/test_config.py` and read
+    the diff, which must show only what the change meant."""
+    path = DATA / "resolved_presets.yaml"
+    header = ("# Resolved configs of every shipped preset, first written by the code before issue 16's typed config;\n"
+              "# tests/test_config.py checks that resolve_config still gives exactly these (and rewrites them when run).\n")
+    keys = [f"{p} {t}" for p in sorted(available_presets()) for t in PINNED_TARGETS]
+    keys += [key for key in _pinned() if len(key.split(" ")) > 3]
+    path.write_text(header + dump({key: _resolve(key) for key in keys}))
+
+
+if __name__ == "__main__":
+    regenerate()

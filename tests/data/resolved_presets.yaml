@@ -1,5 +1,5 @@
-# Resolved configs of every shipped preset, written by the code before issue 16's typed config;
-# tests/test_config.py checks that resolve_config still gives exactly these.
+# Resolved configs of every shipped preset, first written by the code before issue 16's typed config;
+# tests/test_config.py checks that resolve_config still gives exactly these (and rewrites them when run).
 atari_rnd arena goal:
   env:
     kind: arena
@@ -22,6 +22,7 @@ atari_rnd arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -68,6 +69,7 @@ atari_rnd arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -114,6 +116,7 @@ atari_rnd arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -160,6 +163,7 @@ atari_rnd atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -206,6 +210,7 @@ atari_rnd atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -252,6 +257,7 @@ atari_rnd_sipp arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -298,6 +304,7 @@ atari_rnd_sipp arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -344,6 +351,7 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -390,6 +398,7 @@ atari_rnd_sipp atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -436,6 +445,7 @@ atari_rnd_sipp atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -488,6 +498,7 @@ ppo arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -540,6 +551,7 @@ ppo arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -592,6 +604,7 @@ ppo arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -638,6 +651,7 @@ ppo atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -684,6 +698,513 @@ ppo atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
     replay:
       enabled: false
       buffer_size: 10
@@ -736,6 +1257,7 @@ rnd arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -788,6 +1310,7 @@ rnd arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -840,6 +1363,7 @@ rnd arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -886,6 +1410,7 @@ rnd atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -932,6 +1457,7 @@ rnd atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -984,6 +1510,7 @@ rnd_sipp arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1036,6 +1563,7 @@ rnd_sipp arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1088,6 +1616,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1134,6 +1663,7 @@ rnd_sipp atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1180,6 +1710,7 @@ rnd_sipp atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1232,6 +1763,7 @@ sipp_replay arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1284,6 +1816,7 @@ sipp_replay arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1336,6 +1869,7 @@ sipp_replay arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1382,6 +1916,7 @@ sipp_replay atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1428,6 +1963,260 @@ sipp_replay atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
     replay:
       enabled: true
       buffer_size: 10
@@ -1480,6 +2269,7 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1532,6 +2322,7 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1578,6 +2369,7 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 2.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
