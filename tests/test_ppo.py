@@ -239,6 +239,8 @@ def test_stats_mask_limits_approx_kl_and_clip_fraction_to_its_samples():
     assert live["approx_kl"].item() == pytest.approx((kl(1.25) + kl(1.0)) / 2, rel=1e-5)  # float32
     assert all_["approx_kl"].item() == pytest.approx((kl(1.25) + kl(1.0) + kl(0.3)) / 3, rel=1e-5)
     assert loss_live.item() == loss_all.item()  # the mask is for the statistics only
+    _, none_live = ppo_loss(new_logp, old_logp, **args, stats_mask=torch.zeros(3, dtype=torch.bool))
+    assert "approx_kl" not in none_live and "clip_fraction" not in none_live  # not NaN: update averages the others
 
 
 @pytest.mark.parametrize("logp", ["zero", "current"])

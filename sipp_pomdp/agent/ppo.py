@@ -127,19 +127,14 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
             "policy_loss": policy_loss.detach(),
             "value_loss": value_loss.detach(),
             "entropy": entropy_mean.detach(),
-            "approx_kl": _masked_mean((ratio - 1) - log_ratio, stats_mask),  # Schulman's unbiased estimator
-            "clip_fraction": _masked_mean(((ratio - 1).abs() > clip).float(), stats_mask),
         }
+        if stats_mask is None or stats_mask.any():  # absent where every sample is masked out
+            keep = slice(None) if stats_mask is None else stats_mask
+            stats["approx_kl"] = ((ratio - 1) - log_ratio)[keep].mean()  # Schulman's unbiased estimator
+            stats["clip_fraction"] = ((ratio - 1).abs() > clip)[keep].float().mean()
         if value_loss_int is not None:
             stats["value_loss_int"] = value_loss_int.detach()
     return loss, stats
-
-
-def _masked_mean(x: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
-    """The mean over ``mask`` (all of x without one); NaN where the mask selects nothing."""
-    if mask is None:
-        return x.mean()
-    return x[mask].mean() if mask.any() else torch.tensor(float("nan"))
 
 
 def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
@@ -426,7 +421,7 @@ class PPO:
         obs = self.model.arrange(batch["obs"])  # once, not once per minibatch and epoch (networks.py)
         self.model.train()
         totals: dict[str, float] = {}
-        updates = 0
+        counts: dict[str, int] = {}  # per statistic: a minibatch of replayed steps only has no approx_kl
         live_only = batch["replayed"].logical_not() if self.replay is not None and self.replay.zero_logp else None
         for _ in range(cfg.epochs):
             for idx in self._minibatches(n):
@@ -452,10 +447,10 @@ class PPO:
                 stats["loss"] = loss.detach()
                 for key, value in stats.items():
                     totals[key] = totals.get(key, 0.0) + float(value)
-                updates += 1
+                    counts[key] = counts.get(key, 0) + 1
         self.model.eval()
         self.iteration += 1
-        out = {key: value / updates for key, value in totals.items()}
+        out = {key: value / counts[key] for key, value in totals.items()}
         out["explained_variance"] = explained_variance(self.storage.values.flatten(), self.storage.returns.flatten())
         return out
 
