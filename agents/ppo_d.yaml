@@ -5,8 +5,11 @@
 # gae_lambda 0.95, value_loss_coef 0.1, entropy_coef 0.02, lr 1e-4, max_grad_norm 0.5,
 # frame_skip 2 (env.frame_skip), frame_stack 4. Its 14 env processes are our 8 (num_envs: a
 # 2-core CPU renders 8); phi 0.0 there (no value-based demos) is our threshold-ranked buffer.
+# Frame stack: theirs is 4 with the GRU, the paper's 4 too, so it is kept (not restated).
+# A rollout is 8 x 1000 steps: about 0.7 GB of 84x84x3 stacks of 4 in the rollout storage.
+#   sipp-pomdp train --task goal_occluded_tunnel --agent ppo_d
 
-base: sipp_replay
+base: sipp_replay         # REPLAY: whole stored episodes replace live ones with probability 0.3 (rho)
 ppo:
   gamma: 0.998            # conf.yaml gamma
   minibatches: 6          # conf.yaml num_mini_batch
