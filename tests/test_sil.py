@@ -254,3 +254,11 @@ def test_without_sil_ppo_has_no_sil_part():
     assert ppo.sil is None and ppo.episode_watchers == [ppo.replay]
     assert "sil" not in ppo.state_dict()
     assert dataclasses.asdict(SILConfig())["enabled"] is False
+
+
+def test_sil_with_a_recurrent_core_is_refused_in_one_line():
+    """SIL samples single steps by priority; a recurrent core would need their hidden states."""
+    from sipp_pomdp.agent.config import ConfigError
+    with pytest.raises(ConfigError, match=r"sil.enabled with ppo.memory=gru is not supported"):
+        resolve_config("sil_ppo", "arena", "goal", 0, sets=["ppo.memory=gru"])
+    assert resolve_config("sil_ppo", "arena", "goal", 0)["agent"]["ppo"]["memory"] == "none"

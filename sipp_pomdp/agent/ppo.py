@@ -40,6 +40,7 @@ import torch
 from torch.distributions import Categorical
 
 from sipp_pomdp.agent.config import AgentConfig
+from sipp_pomdp.agent.memory import sequence_minibatches
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
@@ -106,13 +107,16 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
              new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor, *,
              clip: float, value_clip: float | None, vf_coef: float, ent_coef: float,
              norm_adv: bool, new_values_int: torch.Tensor | None = None,
-             returns_int: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+             returns_int: torch.Tensor | None = None,
+             stats_mask: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The clipped surrogate objective as one loss to minimise:
     policy loss - ent_coef * entropy + vf_coef * (value loss [+ intrinsic value loss]).
 
     The extrinsic value loss is clipped by ``value_clip``; RND's intrinsic one
     (given ``new_values_int`` and ``returns_int``) is the plain squared error,
-    as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``)."""
+    as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``). ``stats_mask`` limits approx_kl and
+    clip_fraction to those samples (PPO+D's replayed steps have an old log-probability of 0, so
+    their ratio says nothing of how far the policy moved)."""
     if norm_adv:
         advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
     log_ratio = new_logp - old_logp
@@ -130,9 +134,11 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
             "policy_loss": policy_loss.detach(),
             "value_loss": value_loss.detach(),
             "entropy": entropy_mean.detach(),
-            "approx_kl": ((ratio - 1) - log_ratio).mean(),  # Schulman's unbiased estimator
-            "clip_fraction": ((ratio - 1).abs() > clip).float().mean(),
         }
+        if stats_mask is None or stats_mask.any():  # absent where every sample is masked out
+            keep = slice(None) if stats_mask is None else stats_mask
+            stats["approx_kl"] = ((ratio - 1) - log_ratio)[keep].mean()  # Schulman's unbiased estimator
+            stats["clip_fraction"] = ((ratio - 1).abs() > clip)[keep].float().mean()
         if value_loss_int is not None:
             stats["value_loss_int"] = value_loss_int.detach()
     return loss, stats
@@ -177,7 +183,9 @@ class PPO:
             raise ValueError(f"precision must be 'fp32' or 'bf16' (resolve 'auto' first), got {precision!r}")
         self.precision = precision  # the trunks' autocast in collection and update alike
         self.model = ActorCritic(self.obs_shape, num_actions, intrinsic_value=self.rnd_cfg.enabled,
-                                 channels_last=self.device.type == "cpu", precision=precision).to(self.device)
+                                 channels_last=self.device.type == "cpu", precision=precision,
+                                 memory=self.cfg.memory).to(self.device)
+        self.core = self.model.core  # the recurrent core, or None (sipp_pomdp.agent.memory)
         params = list(self.model.parameters())
         self.rnd = self.reward_normalizer = None
         rnd_frame_shape = None
@@ -191,7 +199,8 @@ class PPO:
         self.params = params
         # fused Adam: one kernel over all parameters (measured here: 6 ms a step vs 32 ms unfused on CPU)
         self.optimizer = torch.optim.Adam(params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
-        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape)
+        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape,
+                                      hidden_size=self.core.hidden_size if self.core is not None else 0)
 
         self.rng = np.random.default_rng(seed)  # replay decisions, RND's random warm-up actions, SIL's draws
         self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng)
@@ -215,6 +224,10 @@ class PPO:
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
         self.next_value = self.next_value_int = None
+        # the recurrent core's state per slot, or None (sipp_pomdp.agent.memory); checkpointed, and
+        # zeroed by start, since a resumed run's episodes restart
+        self.hidden = self.core.zeros(self.num_envs) if self.core is not None else None
+        self.episode_start = np.ones(self.num_envs, bool)  # the slot's next step begins an episode
 
     @property
     def buffer(self):
@@ -237,6 +250,11 @@ class PPO:
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
+        if self.core is not None:  # fresh live episodes, a restored replay too: every state from zero
+            # a new tensor, not zero_(): after a collect the state is an inference tensor
+            # (collect runs under torch.inference_mode), which refuses in-place updates outside it
+            self.hidden = self.core.zeros(self.num_envs)
+        self.episode_start[:] = True
         for part in self.episode_watchers:
             for i in range(self.num_envs):
                 part.start(i, self.live_obs[i])
@@ -286,7 +304,9 @@ class PPO:
         for t in range(s.n_steps):
             replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
-            logits, value, value_int = self.model(s.obs[t])
+            if self.hidden is not None:  # the state this step starts from, for the update (memory.py)
+                s.hidden[t], s.starts[t] = self.hidden, torch.from_numpy(self.episode_start)
+            logits, value, value_int, new_hidden = self.model.step(s.obs[t], self.hidden)
             dist = Categorical(logits=logits)
             actions = dist.sample()
             if replaying.any():
@@ -333,14 +353,19 @@ class PPO:
                     truncated_finals.append((i, final_obs))
             if truncated_finals:  # cut by the time limit, not terminal: bootstrap from the final obs
                 idx = [i for i, _ in truncated_finals]
-                _, final_values, _ = self.model(torch.from_numpy(np.stack([o for _, o in truncated_finals])))
+                final_hidden = new_hidden[idx] if new_hidden is not None else None  # the state after step t
+                _, final_values, _, _ = self.model.step(torch.from_numpy(np.stack([o for _, o in truncated_finals])),
+                                                        final_hidden)
                 rewards[idx] += gamma * final_values.cpu().numpy()
+            if new_hidden is not None:  # memory.py: carried, from zero after an episode's end, live or replayed
+                self.hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
+                self.episode_start = ends > 0
             s.rewards[t] = torch.from_numpy(rewards)
             s.ends[t] = torch.from_numpy(ends)
             if self.rnd is not None:
                 s.next_frames[t] = torch.from_numpy(self._last_frame(np.stack(next_obs_for_rnd)))
 
-        _, self.next_value, next_value_int = self.model(torch.from_numpy(self.current_obs()))
+        _, self.next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()), self.hidden)
         self.next_value = self.next_value.cpu()
         self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
         stats = {}
@@ -404,15 +429,17 @@ class PPO:
         batch = self.storage.flat(self.device)
         n = batch["actions"].shape[0]
         if cfg.minibatches > n:
-            raise ValueError(f"ppo.minibatches={cfg['minibatches']} exceeds the batch of {n} samples")
+            raise ValueError(f"ppo.minibatches={cfg.minibatches} exceeds the batch of {n} samples")
         torch.set_num_threads(self.update_threads)
         obs = self.model.arrange(batch["obs"])  # once, not once per minibatch and epoch (networks.py)
         self.model.train()
         totals: dict[str, float] = {}
-        updates = 0
+        counts: dict[str, int] = {}  # per statistic: a minibatch of replayed steps only has no approx_kl
+        live_only = batch["replayed"].logical_not() if self.replay is not None and self.replay.zero_logp else None
         for _ in range(cfg.epochs):
-            for idx in torch.randperm(n, device=self.device).tensor_split(cfg.minibatches):
-                logits, new_values, new_values_int = self.model(obs[idx], arranged=True)
+            for idx in self._minibatches(n):
+                logits, new_values, new_values_int = self._minibatch_forward(obs, batch, idx)
+                idx = idx.flatten()  # a recurrent minibatch's (L, m) sequences, t-major
                 dist = Categorical(logits=logits)
                 loss, stats = ppo_loss(
                     dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
@@ -420,7 +447,8 @@ class PPO:
                     clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
                     ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
                     new_values_int=new_values_int,
-                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None)
+                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None,
+                    stats_mask=live_only[idx] if live_only is not None else None)
                 if self.rnd is not None:
                     rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg.update_proportion)
                     loss = loss + rnd_loss
@@ -432,14 +460,26 @@ class PPO:
                 stats["loss"] = loss.detach()
                 for key, value in stats.items():
                     totals[key] = totals.get(key, 0.0) + float(value)
-                updates += 1
-        out = {key: value / updates for key, value in totals.items()}
+                    counts[key] = counts.get(key, 0) + 1
+        out = {key: value / counts[key] for key, value in totals.items()}
         if self.sil is not None:  # SIL-PPO: the self-imitation updates follow the epochs (ppo2_sil.py)
             out.update(self.sil.update(self.model, self.optimizer, self.params))
         self.model.eval()
         self.iteration += 1
         out["explained_variance"] = explained_variance(self.storage.values.flatten(), self.storage.returns.flatten())
         return out
+
+    def _minibatches(self, n: int) -> list[torch.Tensor]:
+        """One epoch's minibatches: random samples, or with a core whole env sequences (memory.py)."""
+        if self.core is None:
+            return list(torch.randperm(n, device=self.device).tensor_split(self.cfg.minibatches))
+        return [i.to(self.device) for i in sequence_minibatches(self.cfg.n_steps, self.num_envs, self.cfg.minibatches)]
+
+    def _minibatch_forward(self, obs: torch.Tensor, batch: dict, idx: torch.Tensor):
+        """The network's outputs for a minibatch's samples (flattened t-major for sequences)."""
+        if self.core is None:
+            return self.model(obs[idx], arranged=True)
+        return self.model.sequence(obs[idx.flatten()], batch["hidden"][idx], batch["starts"][idx])
 
     # ------------------------------------------------------------------ checkpoints
 
@@ -458,6 +498,9 @@ class PPO:
             state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
         if self.sil is not None:
             state["sil"] = self.sil.state_dict()  # its buffer: up to 1.06 GB at the defaults
+        if self.core is not None:  # for a round trip in one process; PPO.start zeroes it (--resume)
+            state["hidden"] = {"state": self.hidden.clone(),
+                               "episode_start": torch.from_numpy(self.episode_start.copy())}
         if self.rnd is not None:
             state["rnd"] = self.rnd.state_dict()
             normalizer = self.reward_normalizer.state_dict()
@@ -476,6 +519,9 @@ class PPO:
             self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
         if self.sil is not None and "sil" in state:  # a checkpoint without SIL's buffer starts it empty
             self.sil.load_state_dict(state["sil"])
+        if self.core is not None and "hidden" in state:
+            self.hidden = state["hidden"]["state"].clone()
+            self.episode_start = state["hidden"]["episode_start"].numpy().copy()
         if self.rnd is not None:
             self.rnd.load_state_dict(state["rnd"])
             normalizer = dict(state["reward_normalizer"])

@@ -1,7 +1,5 @@
-# Resolved configs of every shipped preset, written by the code before issue 16's typed config;
-# tests/test_config.py checks that resolve_config still gives exactly these.
-# The sil section (issue 27) was added to every config at its defaults (off), and the sil_ppo
-# preset's configs beside the others; nothing else changed.
+# Resolved configs of every shipped preset, first written by the code before issue 16's typed config;
+# tests/test_config.py checks that resolve_config still gives exactly these (and rewrites them when run).
 atari_rnd arena goal:
   env:
     kind: arena
@@ -24,6 +22,7 @@ atari_rnd arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -84,6 +83,7 @@ atari_rnd arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -144,6 +144,7 @@ atari_rnd arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -204,6 +205,7 @@ atari_rnd atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -264,6 +266,7 @@ atari_rnd atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: false
       buffer_size: 1
@@ -324,6 +327,7 @@ atari_rnd_sipp arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -384,6 +388,7 @@ atari_rnd_sipp arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -444,6 +449,7 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -504,6 +510,7 @@ atari_rnd_sipp atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -564,6 +571,7 @@ atari_rnd_sipp atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: 1.0
+      memory: none
     replay:
       enabled: true
       buffer_size: 1
@@ -630,6 +638,7 @@ ppo arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -696,6 +705,7 @@ ppo arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -762,6 +772,7 @@ ppo arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -822,6 +833,7 @@ ppo atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -882,6 +894,653 @@ ppo atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_d atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: ppo_d
+    ppo:
+      n_steps: 1000
+      gamma: 0.998
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 6
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: zero
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo_gru atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: ppo_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
     replay:
       enabled: false
       buffer_size: 10
@@ -948,6 +1607,7 @@ rnd arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1014,6 +1674,7 @@ rnd arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1080,6 +1741,7 @@ rnd arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1140,6 +1802,7 @@ rnd atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1200,6 +1863,7 @@ rnd atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -1266,6 +1930,7 @@ rnd_sipp arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1332,6 +1997,7 @@ rnd_sipp arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1398,6 +2064,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1458,6 +2125,7 @@ rnd_sipp atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1518,6 +2186,7 @@ rnd_sipp atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: true
       buffer_size: 10
@@ -1554,516 +2223,6 @@ rnd_sipp atari Pong:
   train:
     log_every: 1
     checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-sipp_replay arena goal:
-  env:
-    kind: arena
-    name: goal
-    decision_period: 3
-    frame_skip: 2
-    max_steps: 1000
-    reward: binary
-    quality: fast
-    frame_stack: 4
-  agent:
-    name: sipp_replay
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 0
-  total_steps: 300000
-  num_envs: 8
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-sipp_replay arena goal_tunnel:
-  env:
-    kind: arena
-    name: goal_tunnel
-    decision_period: 3
-    frame_skip: 2
-    max_steps: 1000
-    reward: binary
-    quality: fast
-    frame_stack: 4
-  agent:
-    name: sipp_replay
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 0
-  total_steps: 1000000
-  num_envs: 8
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-sipp_replay arena my/goal_behind_wall.yaml:
-  env:
-    kind: arena
-    name: my/goal_behind_wall.yaml
-    decision_period: 3
-    frame_skip: 2
-    max_steps: 1000
-    reward: binary
-    quality: fast
-    frame_stack: 4
-  agent:
-    name: sipp_replay
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 0
-  total_steps: 1000000
-  num_envs: 8
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-sipp_replay atari Gravitar:
-  env:
-    kind: atari
-    name: Gravitar
-  agent:
-    name: sipp_replay
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 0
-  total_steps: 2000000
-  num_envs: 8
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-sipp_replay atari Pong:
-  env:
-    kind: atari
-    name: Pong
-  agent:
-    name: sipp_replay
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 0
-  total_steps: 2000000
-  num_envs: 8
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_steps=50 train.precision=fp32:
-  env:
-    kind: arena
-    name: goal
-    decision_period: 3
-    frame_skip: 2
-    max_steps: 50
-    reward: binary
-    quality: fast
-    frame_stack: 4
-  agent:
-    name: ppo
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0003
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: 0.15
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: false
-      buffer_size: 10
-      prob: 0.9
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: false
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 3
-  total_steps: 1000
-  num_envs: 2
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: fp32
-rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.value_clip=null env.max_steps=null:
-  env:
-    kind: arena
-    name: goal_tunnel
-    decision_period: 3
-    frame_skip: 2
-    max_steps: null
-    reward: binary
-    quality: fast
-    frame_stack: 4
-  agent:
-    name: rnd_sipp
-    ppo:
-      n_steps: 128
-      gamma: 0.99
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: false
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 7
-      clip: 0.15
-      value_clip: null
-      vf_coef: 0.1
-      ent_coef: 0.02
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: null
-    replay:
-      enabled: true
-      buffer_size: 10
-      prob: 0.3
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: true
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 0.5
-      update_proportion: 1.0
-      init_steps: 1000
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 1
-  total_steps: 1000000
-  num_envs: 4
-  train:
-    log_every: 1
-    checkpoint_every: 100000
-    torch_threads: 0
-    precision: auto
-atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.draw=episode:
-  env:
-    kind: atari
-    name: Pong
-  agent:
-    name: atari_rnd
-    ppo:
-      n_steps: 128
-      gamma: 0.999
-      gae_lambda: 0.95
-      lr: 0.0001
-      anneal_lr: true
-      adam_eps: 1.0e-05
-      epochs: 4
-      minibatches: 4
-      clip: 0.1
-      value_clip: 0.1
-      vf_coef: 0.5
-      ent_coef: 0.001
-      max_grad_norm: 0.5
-      norm_adv: true
-      reward_clip: 2.0
-    replay:
-      enabled: false
-      buffer_size: 1
-      prob: 0.1
-      draw: episode
-      ties: newest
-      threshold: 0.0
-      logp: current
-    rnd:
-      enabled: true
-      gamma_int: 0.99
-      ext_coef: 2.0
-      int_coef: 1.0
-      update_proportion: 0.25
-      init_steps: 6400
-      feature_dim: 512
-    sil:
-      enabled: false
-      buffer_steps: 50000
-      updates: 10
-      batch_size: 512
-      min_steps: 100
-      alpha: 0.6
-      beta: 0.1
-      clip: 1.0
-      value_coef: 0.01
-      max_nlogp: 100.0
-      min_batch: 64
-      loss_coef: 0.1
-      reward_threshold: 0.0
-  seed: 2
-  total_steps: 5000
-  num_envs: 128
-  train:
-    log_every: 1
-    checkpoint_every: 1000000
     torch_threads: 0
     precision: auto
 sil_ppo arena goal:
@@ -2094,6 +2253,7 @@ sil_ppo arena goal:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -2160,6 +2320,7 @@ sil_ppo arena goal_tunnel:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -2226,6 +2387,7 @@ sil_ppo arena my/goal_behind_wall.yaml:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -2286,6 +2448,7 @@ sil_ppo atari Gravitar:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -2346,6 +2509,7 @@ sil_ppo atari Pong:
       max_grad_norm: 0.5
       norm_adv: true
       reward_clip: null
+      memory: none
     replay:
       enabled: false
       buffer_size: 10
@@ -2382,5 +2546,846 @@ sil_ppo atari Pong:
   train:
     log_every: 1
     checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: sipp_replay
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena goal:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 300000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena goal_tunnel:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru arena my/goal_behind_wall.yaml:
+  env:
+    kind: arena
+    name: my/goal_behind_wall.yaml
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 1000
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 1000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru atari Gravitar:
+  env:
+    kind: atari
+    name: Gravitar
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+sipp_replay_gru atari Pong:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: sipp_replay_gru
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: gru
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 0
+  total_steps: 2000000
+  num_envs: 8
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_steps=50 train.precision=fp32:
+  env:
+    kind: arena
+    name: goal
+    decision_period: 3
+    frame_skip: 2
+    max_steps: 50
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: ppo
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0003
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: 0.15
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: false
+      buffer_size: 10
+      prob: 0.9
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: false
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 3
+  total_steps: 1000
+  num_envs: 2
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: fp32
+rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.value_clip=null env.max_steps=null:
+  env:
+    kind: arena
+    name: goal_tunnel
+    decision_period: 3
+    frame_skip: 2
+    max_steps: null
+    reward: binary
+    quality: fast
+    frame_stack: 4
+  agent:
+    name: rnd_sipp
+    ppo:
+      n_steps: 128
+      gamma: 0.99
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: false
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 7
+      clip: 0.15
+      value_clip: null
+      vf_coef: 0.1
+      ent_coef: 0.02
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: null
+      memory: none
+    replay:
+      enabled: true
+      buffer_size: 10
+      prob: 0.3
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 0.5
+      update_proportion: 1.0
+      init_steps: 1000
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 1
+  total_steps: 1000000
+  num_envs: 4
+  train:
+    log_every: 1
+    checkpoint_every: 100000
+    torch_threads: 0
+    precision: auto
+atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.draw=episode:
+  env:
+    kind: atari
+    name: Pong
+  agent:
+    name: atari_rnd
+    ppo:
+      n_steps: 128
+      gamma: 0.999
+      gae_lambda: 0.95
+      lr: 0.0001
+      anneal_lr: true
+      adam_eps: 1.0e-05
+      epochs: 4
+      minibatches: 4
+      clip: 0.1
+      value_clip: 0.1
+      vf_coef: 0.5
+      ent_coef: 0.001
+      max_grad_norm: 0.5
+      norm_adv: true
+      reward_clip: 2.0
+      memory: none
+    replay:
+      enabled: false
+      buffer_size: 1
+      prob: 0.1
+      draw: episode
+      ties: newest
+      threshold: 0.0
+      logp: current
+    rnd:
+      enabled: true
+      gamma_int: 0.99
+      ext_coef: 2.0
+      int_coef: 1.0
+      update_proportion: 0.25
+      init_steps: 6400
+      feature_dim: 512
+    sil:
+      enabled: false
+      buffer_steps: 50000
+      updates: 10
+      batch_size: 512
+      min_steps: 100
+      alpha: 0.6
+      beta: 0.1
+      clip: 1.0
+      value_coef: 0.01
+      max_nlogp: 100.0
+      min_batch: 64
+      loss_coef: 0.1
+      reward_threshold: 0.0
+  seed: 2
+  total_steps: 5000
+  num_envs: 128
+  train:
+    log_every: 1
+    checkpoint_every: 1000000
     torch_threads: 0
     precision: auto
