@@ -5,6 +5,7 @@ import subprocess
 import sys
 import warnings
 
+import numpy as np
 import pytest
 import yaml
 
@@ -111,6 +112,41 @@ def test_the_geom_budget_builds_and_steps():
     env.reset(seed=0)
     env.step(1)
     env.close()
+
+
+def _pile(name: str, n: int, size: float = 1.0, at: tuple[float, float] = (20, 20)) -> str:
+    """``n`` copies of one object placed as written at one spot: Animal-AI places fully specified
+    objects where the file says, inside one another if so."""
+    position = f"!Vector3 {{x: {at[0]}, y: 0, z: {at[1]}}}"
+    return (f"    - !Item\n      name: {name}\n      positions: [{', '.join([position] * n)}]\n"
+            f"      rotations: [{', '.join(['0'] * n)}]\n"
+            f"      sizes: [{', '.join([f'!Vector3 {{x: {size}, y: {size}, z: {size}}}'] * n)}]\n")
+
+
+def test_a_hundred_heavy_blocks_at_one_spot_step():
+    """Issue 25: check passed them, and their 20,000 contacts exhausted MuJoCo's default constraint
+    memory in mj_forward (mj_stackAlloc in PrimalAllocate). The world sizes it from the overlaps."""
+    from sipp_pomdp.arena.env import ArenaEnv
+
+    env = ArenaEnv(parse_arena_config(_arena(_pile("HeavyBlock", 100)), "pile.yaml"), size=8)
+    try:
+        env.reset(seed=0)
+        rng = np.random.default_rng(0)
+        for _ in range(200):
+            *_, terminated, truncated, _ = env.step(int(rng.integers(9)))
+            if terminated or truncated:
+                env.reset()
+        assert env.data.maxuse_con > 19_000  # the pile was there: 4 contacts for each of 4,950 pairs
+        assert env.data.maxuse_arena < env.world.model.narena
+    finally:
+        env.close()
+
+
+def test_objects_overlapping_beyond_the_memory_bound_are_refused_by_check():
+    message = _error(_arena(_pile("HollowBox", 100, size=3)))
+    assert message.startswith("bad.yaml:3:") and "arena 0" in message and "overlap" in message
+    assert "GiB" in message and "move them apart" in message
+    parse_arena_config(_arena(_pile("HollowBox", 100, size=3, at=(-1, -1))), "ok.yaml")  # drawn: never inside another
 
 
 def test_duplicate_keys_warn():

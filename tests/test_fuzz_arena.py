@@ -2,6 +2,7 @@
 ArenaFileError, within a time and a memory bound. Example counts and deadlines are set
 explicitly so that CI spends a few seconds here, not minutes."""
 
+import time
 import tracemalloc
 import warnings
 
@@ -83,13 +84,17 @@ def documents(draw) -> str:
 nested = st.tuples(st.integers(1, 20_000), st.sampled_from([("[", "]"), ("{a: ", "}"), ("- ", "")])).map(
     lambda t: "arenas:\n  0: " + t[1][0] * t[0] + "1" + t[1][1] * t[0] + "\n")
 
-def _loads_or_refuses(text: str) -> None:
+def _loads_or_refuses(text: str) -> ArenaConfig | None:
+    """The document's config, or None where it raised ArenaFileError (checked)."""
+    config = None
+    started = time.perf_counter()
     tracemalloc.start()
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             try:
-                assert isinstance(parse_arena_config(text, "fuzz.yaml"), ArenaConfig)
+                config = parse_arena_config(text, "fuzz.yaml")
+                assert isinstance(config, ArenaConfig)
             except ArenaFileError as exc:
                 message = str(exc)
                 assert message.startswith("fuzz.yaml:") and len(message) < 2000, message[:500]
@@ -97,12 +102,16 @@ def _loads_or_refuses(text: str) -> None:
     finally:
         tracemalloc.stop()
     assert peak < MEMORY_BOUND, f"{peak / 2**20:.0f} MiB"
+    assert time.perf_counter() - started < FUZZ.deadline.total_seconds()  # the deadline, for the loader alone
+    return config
 
 
-@FUZZ
+@settings(FUZZ, deadline=None)  # the loader keeps FUZZ's deadline (above); building and stepping takes longer
 @given(documents())
-def test_any_arena_document_loads_or_raises_arena_file_error(text):
-    _loads_or_refuses(text)
+def test_any_arena_document_loads_and_steps_or_raises_arena_file_error(text):
+    config = _loads_or_refuses(text)
+    if config is not None:  # what check accepts builds and steps (issue 25; _builds_and_steps, below)
+        _builds_and_steps(config)
 
 
 @settings(max_examples=40, deadline=2000, derandomize=True)
@@ -172,3 +181,68 @@ def test_any_seed_resets_or_is_refused_naming_the_seed(goal_env, seed):
         assert not valid and "seed" in str(exc)
         return
     assert valid and obs.shape == (84, 84, 3)
+
+
+# --------------------------------------------------------------------------- what check accepts, steps
+
+from sipp_pomdp.arena.catalogue import CATALOGUE  # noqa: E402
+from sipp_pomdp.arena.config import load_arena_config  # noqa: E402
+from sipp_pomdp.arena.files import arena_files  # noqa: E402
+from sipp_pomdp.data import data_dir  # noqa: E402
+
+
+def _builds_and_steps(config: ArenaConfig, steps: int = 200) -> None:
+    """Every arena of ``config`` builds and takes ``steps`` random steps (issue 25: an arena that
+    check passes must not crash reset or step, as 100 HeavyBlocks at one spot once did)."""
+    from sipp_pomdp.arena.env import ArenaEnv
+
+    env = ArenaEnv(config, size=8)
+    blank = np.zeros(env.observation_space.shape, np.uint8)
+    env._observe = lambda: blank  # the physics is what is tested here; rendering costs 2/3 of a step
+    rng = np.random.default_rng(0)
+    try:
+        for index in range(len(config.arenas)):
+            env.reset(seed=index, options={"arena_index": index})
+            for _ in range(steps):
+                *_, terminated, truncated, _ = env.step(int(rng.integers(9)))
+                if terminated or truncated:
+                    env.reset(options={"arena_index": index})
+    finally:
+        env.close()
+
+
+SHIPPED = arena_files([data_dir("arenas")])  # the tasks and examples/
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.name for p in SHIPPED])
+def test_every_shipped_arena_builds_and_steps(path):
+    _builds_and_steps(load_arena_config(path))
+
+
+SOLID = sorted(name for name, row in CATALOGUE.items() if not row.is_zone and name != "Agent")
+
+
+@st.composite
+def piles(draw) -> str:
+    """Objects of every solid type placed as written at one or two spots, inside one another."""
+    spots = draw(st.lists(st.tuples(st.integers(3, 37), st.integers(3, 37)), min_size=1, max_size=2))
+    lines = ["!ArenaConfig\narenas:\n  0: !Arena\n    items:\n",
+             "    - !Item\n      name: Agent\n      positions: [!Vector3 {x: %d, y: 0, z: %d}]\n"
+             "      rotations: [0]\n" % spots[0]]
+    for _ in range(draw(st.integers(2, 5))):
+        x, z = draw(st.sampled_from(spots))
+        size = draw(st.sampled_from(["", "\n      sizes: [!Vector3 {x: -1, y: -1, z: -1}]",
+                                     "\n      sizes: [!Vector3 {x: 2, y: 1, z: 3}]"]))
+        lines.append(f"    - !Item\n      name: {draw(st.sampled_from(SOLID))}\n"
+                     f"      positions: [!Vector3 {{x: {x}, y: {draw(st.sampled_from([0, 0, 1]))}, z: {z}}}]\n"
+                     f"      rotations: [{draw(st.sampled_from([0, 45, 90]))}]{size}\n")
+    return "".join(lines)
+
+
+@settings(max_examples=12, deadline=None, derandomize=True)
+@given(piles())
+def test_piles_of_objects_placed_inside_one_another_build_and_step(text):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        config = parse_arena_config(text, "pile.yaml")  # a few objects: far below check's memory bound
+    _builds_and_steps(config, steps=20)  # the first steps hold the most contacts

@@ -47,6 +47,12 @@ class ObjectType:
         return self.kind in GOAL_KINDS
 
     @property
+    def moves(self) -> bool:
+        """A body with joints (the agent, a movable block, a bouncing goal): it collides with
+        everything, where two fixed bodies never collide with each other."""
+        return self.kind == "agent" or self.mass is not None or self.bounces
+
+    @property
     def is_zone(self) -> bool:
         """A floor marking that never collides."""
         return self.kind in ZONE_KINDS

@@ -26,6 +26,16 @@ PLACEMENT_TRIES = 20
 MAX_GEOMS = 1500
 # geoms each object type builds (its catalogue row's; pinned by a test)
 GEOMS_PER_OBJECT = {name: row.geoms for name, row in CATALOGUE.items()}
+# Objects placed inside one another (Animal-AI places fully specified objects as written) touch
+# with many contacts at once, which MuJoCo's default constraint memory does not hold (100
+# HeavyBlocks at one spot: 20,201 contacts, 71 MiB; the default is 57 MiB). The world adds this
+# much memory per overlapping pair of geoms: a pair makes at most 8 contacts (box-box), and a
+# contact with its 4 pyramidal constraint rows took 1.8-6.3 KiB of MuJoCo's arena in piles of
+# every movable type (3.6 KiB for the HeavyBlocks). MuJoCo only touches the pages it uses, so
+# the bound costs address space, not memory.
+CONTACTS_PER_GEOM_PAIR = 8
+BYTES_PER_CONTACT = 8 * 2**10
+OVERLAP_MEMORY_LIMIT = 2**30  # what check accepts for the objects placed as written: 16,384 overlapping geom pairs
 
 
 def check_buildable(config: ArenaConfig) -> None:
@@ -40,6 +50,7 @@ def check_buildable(config: ArenaConfig) -> None:
         if geoms > MAX_GEOMS:
             raise ArenaFileError(f"{config.path}:{arena.line}: arena {arena.index}: its objects need {geoms:,} "
                                  f"MuJoCo geoms; the limit is {MAX_GEOMS:,} (MuJoCo runs out of memory beyond it)")
+        _check_overlaps(config, arena)
         for j, item in enumerate(arena.items):
             for k, p in enumerate(item.positions):
                 outside = [f"{axis}={v:g}" for axis, v in (("x", p.x), ("z", p.z))
@@ -50,6 +61,69 @@ def check_buildable(config: ArenaConfig) -> None:
                     warnings.warn(f"{config.path}:{item.line}: arena {arena.index}, item {j} ({item.source_name or item.name}), "
                                   f"position {k}: outside the {ARENA_SIZE:g}x{ARENA_SIZE:g} arena: "
                                   f"{', '.join(outside)}", stacklevel=3)
+
+
+def _check_overlaps(config: ArenaConfig, arena: Arena) -> None:
+    """Refuse an arena whose objects placed as written overlap so much that their contacts could
+    need more than OVERLAP_MEMORY_LIMIT of MuJoCo memory. Only those objects can overlap (a drawn
+    position is drawn again while it overlaps); a size left to chance counts at its largest."""
+    fixed = []
+    for i, item in enumerate(arena.items):
+        spec = CATALOGUE.get(item.name)
+        if spec is None:
+            continue  # --lenient skips it
+        for k in range(item.copies):
+            position = item.positions[k].as_tuple() if k < len(item.positions) else (RANDOM,) * 3
+            rotation = item.rotations[k] if k < len(item.rotations) else RANDOM
+            if RANDOM in position or rotation == RANDOM:
+                continue
+            given = item.sizes[k].as_tuple() if k < len(item.sizes) else (RANDOM,) * 3
+            size = spec.fixed_size or spec.clamp_size(tuple(hi if v == RANDOM else v
+                                                            for v, hi in zip(given, spec.size_max)))
+            if spec.is_goal:
+                size = (size[0],) * 3
+            fixed.append(Placed(item.name, position, rotation, size, (0.0, 0.0, 0.0), i, k))
+    pairs = overlapping_geom_pairs(fixed)
+    need = overlap_memory(pairs.sum())
+    if need > OVERLAP_MEMORY_LIMIT:
+        item = arena.items[fixed[int(np.argmax(pairs))].item_index]
+        raise ArenaFileError(
+            f"{config.path}:{arena.line}: arena {arena.index}: objects placed as written overlap: {int(pairs.sum()):,} "
+            f"pairs of geoms inside one another (most of them with the {item.source_name or item.name} of line "
+            f"{item.line}), "
+            f"whose contacts could need {need / 2**30:.1f} GiB of MuJoCo memory; the limit is "
+            f"{OVERLAP_MEMORY_LIMIT / 2**30:g} GiB: move them apart, or leave their positions to chance (-1)")
+
+
+def overlapping_geom_pairs(objects: list[Placed]) -> np.ndarray:
+    """For each object, the pairs of geoms it makes with the objects it overlaps (their boxes, as
+    placement tests them), counting only pairs that can collide: one of the two moves (two fixed
+    objects never collide with each other), and zones never do. Each pair counts once, at a
+    moving object of the two."""
+    out = np.zeros(len(objects), dtype=np.int64)
+    solid = [n for n, o in enumerate(objects) if not CATALOGUE[o.type].is_zone]
+    moves = np.array([CATALOGUE[objects[n].type].moves for n in solid], dtype=bool)
+    movers = np.flatnonzero(moves)
+    if not len(movers):
+        return out
+    box = np.empty((len(solid), 6))
+    for row, n in enumerate(solid):
+        o = objects[n]
+        hx, hz = footprint_half_extents(o.type, o.size, o.rotation)
+        x, y, z = o.position
+        box[row] = (x - hx, z - hz, y, x + hx, z + hz, y + max(o.height, 1e-3))
+    lo, hi = box[:, :3], box[:, 3:]
+    overlap = ((lo[movers, None] < hi[None]) & (lo[None] < hi[movers, None])).all(axis=2)  # movers x solid
+    columns = np.arange(len(solid))
+    overlap &= ~(moves[None] & (columns[None] <= movers[:, None]))  # itself, and two movers' pair once
+    geoms = np.array([GEOMS_PER_OBJECT[objects[n].type] for n in solid], dtype=np.int64)
+    out[np.array(solid)[movers]] = (overlap * geoms[None]).sum(axis=1) * geoms[movers]
+    return out
+
+
+def overlap_memory(geom_pairs: int) -> int:
+    """Bytes of MuJoCo memory for the contacts of ``geom_pairs`` overlapping pairs of geoms."""
+    return int(geom_pairs) * CONTACTS_PER_GEOM_PAIR * BYTES_PER_CONTACT
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ import numpy as np
 
 from sipp_pomdp.arena.builders import bounce_velocity, goal_diameter, mujoco_pos
 from sipp_pomdp.arena.catalogue import CATALOGUE
-from sipp_pomdp.arena.layout import ARENA_SIZE, Placed
+from sipp_pomdp.arena.layout import ARENA_SIZE, Placed, overlap_memory, overlapping_geom_pairs
 from sipp_pomdp.arena import look
 
 TIMESTEP = 0.005  # physics seconds per mj_step
@@ -243,6 +243,10 @@ def build_world(agent: Placed, objects: list[Placed], quality: str = "fast",
                               math.radians(-obj.rotation)))
 
     model = spec.compile()
+    overlaps = int(overlapping_geom_pairs([agent, *objects]).sum())
+    if overlaps:  # objects inside one another: room for their contacts beside MuJoCo's own estimate
+        spec.memory = model.narena + overlap_memory(overlaps)
+        model = spec.compile()
     jid = [model.joint(j).id for j in ("agent_x", "agent_y", "agent_z", "agent_yaw")]
     goals = [Goal(t, model.body(name).id, r, rew, ends, multi) for name, t, r, rew, ends, multi in goals_spec]
     bounce = [(int(model.jnt_dofadr[model.joint(f"{name}_free").id]), v) for name, v in bounce_specs]
