@@ -7,8 +7,8 @@ import signal
 import sys
 import time
 
-from sipp_pomdp.run.sweep import (Display, GridError, Stop, duration, find_grid, load_grid, plan, raise_stop,
-                                  run_local, run_ray, write_reports)
+from sipp_pomdp.run.sweep import (ELSEWHERE, Display, GridError, Stop, duration, find_grid, load_grid, plan,
+                                  raise_stop, run_local, run_ray, write_reports)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -77,17 +77,22 @@ def run(args: argparse.Namespace) -> int:
         finally:
             signal.signal(signal.SIGTERM, previous)
         display.final()
-        failed = [c for c in cells if states[c.name] != "done"]
-        print(f"sipp-pomdp sweep: {len(cells) - len(failed)}/{len(cells)} runs finished in "
+        elsewhere = [c for c in cells if states[c.name].startswith(ELSEWHERE)]
+        failed = [c for c in cells if states[c.name] != "done" and c not in elsewhere]
+        done = len(cells) - len(failed) - len(elsewhere)
+        print(f"sipp-pomdp sweep: {done}/{len(cells)} runs finished in "
               f"{duration(time.monotonic() - started)} ({out})")
         if not args.no_report:
             for path in write_reports(cells, out):
                 print(f"wrote {path}")
+        if elsewhere:
+            print(f"sipp-pomdp sweep: {len(elsewhere)} run(s) skipped, {ELSEWHERE}: "
+                  f"{', '.join(f'{c.name} ({states[c.name][len(ELSEWHERE) + 2:-1]})' for c in elsewhere)}; "
+                  "run the same command again once they have finished", file=sys.stderr)
         if failed:
             print(f"sipp-pomdp sweep: {len(failed)} run(s) failed: {', '.join(c.name for c in failed)} "
                   f"(logs in {out / 'logs'}); run the same command again to retry them", file=sys.stderr)
-            return 1
-        return 0
+        return 1 if failed or elsewhere else 0
     except GridError as exc:
         print(f"sipp-pomdp sweep: error: {exc}", file=sys.stderr)
         return 2

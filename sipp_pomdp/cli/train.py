@@ -63,6 +63,9 @@ def run(args: argparse.Namespace) -> int:
         workers = default_env_workers(config["num_envs"]) if args.env_workers is None else args.env_workers
         train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
               video_every=args.video_every, env_workers=workers)
+    except rundir.RunLocked as exc:  # nothing wrong with the command: the run is busy
+        print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
+        return 1
     except (ConfigError, RunDirError) as exc:
         print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
         return 2

@@ -8,8 +8,11 @@ appended and fsynced row by row and cut back to the checkpoint on resume.
 from __future__ import annotations
 
 import csv
+import fcntl
 import os
+import socket
 import sys
+import time
 from pathlib import Path
 
 import yaml
@@ -57,6 +60,68 @@ def check_writable(run_dir: Path) -> None:
 
 
 
+LOCK_FILE = ".lock"  # RUN/.lock: flock-ed by the one process training the run, and holding its PID
+LOCK_WAIT = 1.0  # seconds a train tries for the lock: lock_holder holds it for a moment when it looks
+
+
+class RunLocked(RunDirError):
+    """Another process is training this run directory."""
+
+
+def lock_run_dir(run_dir: Path):
+    """Take RUN/.lock for as long as this process trains the run: the open lock file, which
+    releases it when closed. An OS lock (flock), which the kernel drops when its process dies,
+    however it dies, so a run killed with kill -9 leaves nothing stale. The file holds the
+    holder's PID and host, which RunLocked names."""
+    run_dir = Path(run_dir)
+    try:
+        run_dir.mkdir(parents=True, exist_ok=True)
+        f = os.fdopen(os.open(run_dir / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644), "r+")
+    except OSError as exc:
+        raise RunDirError(f"run directory {run_dir}: cannot open {LOCK_FILE} in it: {exc.strerror or exc}") from None
+    deadline = time.monotonic() + LOCK_WAIT
+    while True:
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            break
+        except BlockingIOError:
+            if time.monotonic() > deadline:
+                holder = _holder(f)
+                f.close()
+                raise RunLocked(f"{run_dir} is being trained by another process ({holder}); "
+                                "one process writes a run directory at a time") from None
+            time.sleep(0.05)
+    f.seek(0)
+    f.truncate()
+    f.write(f"{os.getpid()} {socket.gethostname()}\n")
+    f.flush()
+    return f
+
+
+def lock_holder(run_dir: Path) -> str | None:
+    """Who trains RUN, as "PID N" (with "on HOST" for another host), or None where no process
+    holds RUN/.lock. It only looks: a shared lock for a moment, which never blocks a train."""
+    try:
+        f = open(Path(run_dir) / LOCK_FILE)
+    except OSError:
+        return None
+    with f:
+        try:
+            fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return _holder(f)
+        fcntl.flock(f, fcntl.LOCK_UN)
+        return None
+
+
+def _holder(f) -> str:
+    f.seek(0)
+    pid, _, host = f.read(200).strip().partition(" ")
+    if not pid:
+        return "PID unknown"
+    return f"PID {pid}" if host in ("", socket.gethostname()) else f"PID {pid} on {host}"
+
+
 def new_budget(stored: dict, steps: int, run_dir: Path) -> dict:
     """``--resume RUN --steps N``: the run's config with a new live-step budget (train longer).
 
@@ -102,7 +167,7 @@ def read_run_config(run_dir: Path) -> dict:
 
 
 def refuse_existing_run_dir(run_dir: Path) -> None:
-    if run_dir.exists() and any(run_dir.iterdir()):
+    if run_dir.exists() and any(p.name != LOCK_FILE for p in run_dir.iterdir()):
         hint = " (continue it with --resume)" if (run_dir / "config.yaml").exists() else ""
         raise RunDirError(f"run directory {run_dir} already exists and is not empty{hint}")
 

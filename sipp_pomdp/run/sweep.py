@@ -41,15 +41,29 @@ from sipp_pomdp.envs import packaged_arenas
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import load_preset, override_key, resolve_config
 from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
-from sipp_pomdp.run.rundir import RunDirError, new_budget, read_run_config, same_but_budget
+from sipp_pomdp.run.rundir import LOCK_FILE, RunDirError, lock_holder, new_budget, read_run_config, same_but_budget
 
 GRID_KEYS = ("tasks", "arenas", "atari", "gym", "agents", "seeds", "budget", "num_envs", "set", "out")
 ENV_KEYS = ("tasks", "arenas", "atari", "gym")
 TOKEN_FILE = ".sweep"  # in OUT: a random token that every Ray worker must read back (a shared path)
+ELSEWHERE = "running elsewhere"  # the state of a run that another process trains (it holds RUN/.lock)
+UNLOCK_WAIT = 30.0  # seconds a Ray task waits for a run's lock: a retried task's old train may still be unwinding
 
 
 class GridError(ValueError):
     """A grid file, or a grid that cannot start as asked; the message says where and why."""
+
+
+class RunningElsewhere(GridError):
+    """A Ray task's run is trained by another process; its one argument names it ("PID N")."""
+
+    def __str__(self) -> str:
+        return f"{ELSEWHERE} ({self.args[0]})"
+
+
+def to_do(state: str) -> bool:
+    """Whether a run in this state is to be started: new or resumed, not done nor trained elsewhere."""
+    return state in ("new", "resume")
 
 
 # --------------------------------------------------------------------------- reading the grid file
@@ -136,7 +150,7 @@ class Cell:
         common = ["--no-progress", "--env-workers", str(env_workers), "--device", device]
         if (self.run_dir / "config.yaml").is_file():
             return ["--resume", str(self.run_dir), "--steps", str(self.config["total_steps"]), *common]
-        _remove_empty_dirs(self.run_dir)  # a kill between mkdir and config.yaml leaves only empty folders
+        _remove_empty_dirs(self.run_dir)  # a kill between mkdir and config.yaml leaves only empty folders (and the lock)
         env_flag = {"arena": "--arena" if self.env_name.endswith((".yaml", ".yml")) else "--task",
                     "atari": "--atari", "gym": "--gym"}[self.env_kind]
         argv = [env_flag, self.env_name, "--agent", self.agent, "--seed", str(self.seed)]
@@ -150,12 +164,16 @@ class Cell:
 
 
 def _remove_empty_dirs(path: Path) -> None:
+    """The empty folders in ``path``; the folder and its lock file stay (another process may hold it)."""
     if path.is_dir() and _only_empty_dirs(path):
-        shutil.rmtree(path)
+        for p in path.iterdir():
+            if p.is_dir():
+                shutil.rmtree(p)
 
 
 def _only_empty_dirs(path: Path) -> bool:
-    return all(p.is_dir() and _only_empty_dirs(p) for p in path.iterdir())
+    """Nothing in ``path`` but empty folders (and a run's lock file, which holds no data)."""
+    return all(p.name == LOCK_FILE or (p.is_dir() and _only_empty_dirs(p)) for p in path.iterdir())
 
 
 def _yaml_value(value) -> str:
@@ -368,12 +386,14 @@ def last_live_steps(run_dir: Path) -> int:
 
 
 def plan(cells: list[Cell]) -> dict[str, str]:
-    """Each cell's state: new, resume or done; refuses (GridError) run directories that conflict."""
+    """Each cell's state: new, resume, done, or 'running elsewhere (PID N)' where another process
+    trains it (holds its lock); refuses (GridError) run directories that conflict."""
     states, conflicts = {}, []
     for cell in cells:
         run_dir = cell.run_dir
         if not run_dir.exists() or (run_dir.is_dir() and _only_empty_dirs(run_dir)):
-            states[cell.name] = "new"
+            holder = lock_holder(run_dir)  # a new run holds its lock before it writes config.yaml
+            states[cell.name] = f"{ELSEWHERE} ({holder})" if holder else "new"
             continue
         if not (run_dir / "config.yaml").is_file():
             conflicts.append(f"{run_dir}: holds files but no config.yaml, so it is not a run directory")
@@ -393,7 +413,8 @@ def plan(cells: list[Cell]) -> dict[str, str]:
             continue
         done = ((run_dir / "final.pt").is_file() and stored["total_steps"] == cell.config["total_steps"]
                 and last_live_steps(run_dir) >= cell.config["total_steps"])
-        states[cell.name] = "done" if done else "resume"
+        holder = None if done else lock_holder(run_dir)
+        states[cell.name] = "done" if done else f"{ELSEWHERE} ({holder})" if holder else "resume"
     if conflicts:
         raise GridError(
             f"{len(conflicts)} run director{'y' if len(conflicts) == 1 else 'ies'} in the output folder "
@@ -449,7 +470,8 @@ def progress_table(cells: list[Cell], states: dict[str, str]) -> list[str]:
     """One line per run: state, live steps, steps/s, newest success rate or score, ETA."""
     metric_name = "success" if cells and cells[0].env_kind == "arena" else "score"
     width = max([len(c.name) for c in cells] + [3])
-    lines = [f"{'run':<{width}}  {'state':<9} {'live steps':>21} {'steps/s':>8} {metric_name:>8} {'ETA':>7}"]
+    state_width = max([len(s) for s in states.values()] + [9])
+    lines = [f"{'run':<{width}}  {'state':<{state_width}} {'live steps':>21} {'steps/s':>8} {metric_name:>8} {'ETA':>7}"]
     for cell in cells:
         p = read_progress(cell.run_dir, cell.metric)
         total = cell.config["total_steps"]
@@ -459,8 +481,9 @@ def progress_table(cells: list[Cell], states: dict[str, str]) -> list[str]:
                                                  else f"{p['metric']:.0f}")
         eta = (duration((total - (p["live_steps"] or 0)) / p["sps"])
                if states[cell.name] == "running" and p["sps"] else "-")
-        lines.append(f"{cell.name:<{width}}  {states[cell.name]:<9} {steps:>21} {sps:>8} {value:>8} {eta:>7}")
-    counts = {s: list(states.values()).count(s) for s in dict.fromkeys(states.values())}
+        lines.append(f"{cell.name:<{width}}  {states[cell.name]:<{state_width}} {steps:>21} {sps:>8} {value:>8} {eta:>7}")
+    kinds = [s.split(" (")[0] for s in states.values()]  # one count for the runs elsewhere, whatever their PIDs
+    counts = {s: kinds.count(s) for s in dict.fromkeys(kinds)}
     lines.append("  ".join(f"{s}: {n}" for s, n in counts.items()))
     return lines
 
@@ -505,7 +528,7 @@ class Display:
             self.stream.write("\n".join(lines) + "\n")
             self.drawn = len(lines)
         else:
-            running = [ln for ln in lines[1:-1] if "  running " in ln]
+            running = [ln for cell, ln in zip(self.cells, lines[1:-1]) if self.states[cell.name] == "running"]
             for ln in [lines[0]] + running + [lines[-1]] if running else [lines[-1]]:
                 print(f"[{time.strftime('%H:%M:%S')}] {ln}", file=self.stream)
         self.stream.flush()
@@ -602,15 +625,20 @@ def run_local(cells: list[Cell], states: dict[str, str], display: Display, cores
     cores = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(os.cpu_count() or 1))
     slots = local_slots(cores, cores_per_run, visible_gpus() if gpus_per_run else [], gpus_per_run)
     device = "cuda" if gpus_per_run else "cpu"
-    queue = [c for c in cells if states[c.name] != "done"]
+    queue = [c for c in cells if to_do(states[c.name])]
     display.event(f"local: {len(queue)} run(s) to do, {min(len(slots), len(queue))} at once "
                   f"({cores_per_run} core(s){f', {gpus_per_run} GPU(s)' if gpus_per_run else ''} each)")
     running: dict[int, tuple[Cell, subprocess.Popen]] = {}
     try:
         while queue or running:
             for slot, (slot_cores, gpus) in enumerate(slots):
-                if slot not in running and queue:
+                while slot not in running and queue:
                     cell = queue.pop(0)
+                    holder = lock_holder(cell.run_dir)  # taken since the plan, by a train in another terminal
+                    if holder:
+                        states[cell.name] = f"{ELSEWHERE} ({holder})"
+                        display.event(f"skip {cell.name}: {states[cell.name]}")
+                        continue
                     running[slot] = (cell, start_train(cell, cores_per_run, slot_cores, gpus, device))
                     states[cell.name] = "running"
                     display.event(f"start {cell.name} on cores {','.join(map(str, slot_cores))}"
@@ -662,6 +690,11 @@ def ray_train(cell: Cell, cpus: int, device: str, token: str) -> str:
     """A Ray task: one run, resumed if its run directory has begun (so a retry after a worker died
     continues from the run's last checkpoint). Ray sets CUDA_VISIBLE_DEVICES for the GPUs it gave."""
     check_shared_folder(cell.run_dir.parent, token)
+    deadline = time.monotonic() + UNLOCK_WAIT
+    while (holder := lock_holder(cell.run_dir)) and time.monotonic() < deadline:
+        time.sleep(0.5)  # a retry: the dead worker's train unwinds (SIGTERM) and lets go of the lock
+    if holder:
+        raise RunningElsewhere(holder)
     proc = start_train(cell, cpus, None, None, device)
     try:
         rc = proc.wait()
@@ -689,7 +722,7 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
     atomic_write(out / TOKEN_FILE, token + "\n")
     remote = ray.remote(num_cpus=cores_per_run, num_gpus=gpus_per_run, max_retries=retries)(ray_train)
     device = "cuda" if gpus_per_run else "cpu"
-    todo = [c for c in cells if states[c.name] != "done"]
+    todo = [c for c in cells if to_do(states[c.name])]
     pending = {}
     for cell in todo:
         pending[remote.remote(cell, cores_per_run, device, token)] = cell
@@ -706,9 +739,10 @@ def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Pa
                     states[cell.name] = "done"
                     display.event(f"done {cell.name} on {host}")
                 except Exception as exc:  # the task's own error, or Ray's after the retries ran out
-                    states[cell.name] = "failed"
                     cause = getattr(exc, "cause", None)
-                    display.event(f"failed {cell.name}: {cause if isinstance(cause, GridError) else exc}")
+                    states[cell.name] = str(cause) if isinstance(cause, RunningElsewhere) else "failed"
+                    display.event(f"{'skip' if isinstance(cause, RunningElsewhere) else 'failed'} {cell.name}: "
+                                  f"{cause if isinstance(cause, GridError) else exc}")
             for cell in pending.values():
                 if read_progress(cell.run_dir, cell.metric)["live_steps"] is not None:
                     states[cell.name] = "running"

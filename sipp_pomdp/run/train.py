@@ -11,6 +11,8 @@
     RUN/checkpoints/previous.pt  the one before it (resume falls back to it if latest.pt is corrupt)
     RUN/final.pt               the trained network
     RUN/videos/                episodes recorded with --video-every
+    RUN/.lock                  locked by the one process that trains the run, and naming it: a second
+                               train on the directory is refused (evaluate, record and report only read)
 
 A run killed at any moment (even SIGKILL) continues with --resume RUN: the
 training state comes back from latest.pt, rows of metrics.csv (and
@@ -124,7 +126,18 @@ def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int) -
 
 def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, progress: bool = True,
           video_every: int = 0, env_workers: int = 0) -> dict:
-    """Train until ``config['total_steps']`` live steps; returns the last metrics row."""
+    """Train until ``config['total_steps']`` live steps; returns the last metrics row. The run
+    directory is locked (RUN/.lock) from the first thing to the last: RunLocked, before anything
+    is written, where another process trains it."""
+    lock = rundir.lock_run_dir(Path(run_dir))
+    try:
+        return _train(config, run_dir, device, resume, progress, video_every, env_workers)
+    finally:
+        lock.close()
+
+
+def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, video_every: int,
+           env_workers: int) -> dict:
     run_dir = Path(run_dir)
     if device.startswith("cuda") and not torch.cuda.is_available():
         raise RunDirError(f"--device {device}: CUDA is not available here")
