@@ -100,6 +100,19 @@ def test_resume_of_a_finished_run_changes_nothing(short_run):
     assert (short_run / "metrics.csv").read_text() == before
 
 
+def test_a_run_in_training_is_refused_to_train_but_read_by_evaluate(short_run, tmp_path):
+    from sipp_pomdp.run.rundir import lock_run_dir
+
+    arena = tmp_path / "short.yaml"  # ten steps an episode: the point is reading the run, not playing
+    arena.write_text("!ArenaConfig\narenas:\n  0: !Arena\n    t: 10\n    items:\n    - !Item {name: GoodGoal}\n")
+    with lock_run_dir(short_run):  # as the train of another terminal holds it
+        result = _train("--resume", str(short_run), "--no-progress")
+        assert result.returncode == 1 and f"(PID {os.getpid()})" in result.stderr
+        result = subprocess.run([sys.executable, "-m", "sipp_pomdp", "evaluate", str(short_run), "--arena", str(arena),
+                                 "--episodes", "1", "--num-envs", "1"], capture_output=True, text=True, timeout=300)
+        assert result.returncode == 0, result.stderr
+
+
 def _train_and_kill(run_dir: Path) -> None:
     args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
     proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
