@@ -16,13 +16,16 @@ replays.
 one stepped in this process, the others in worker processes (each owns a
 contiguous block of slots and steps only the slots it is sent), so rendering
 runs on all cores while the learner waits for it; it starts workers with
-``forkserver`` so no GL state is inherited.
+``forkserver`` so no GL state is inherited, and each worker exits the moment the
+training process does, however it died.
 """
 
 from __future__ import annotations
 
 import multiprocessing
 import os
+import select
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -122,8 +125,36 @@ def _next_command(conn, poll_seconds: float):
     return conn.recv()
 
 
-def _worker(conn, env_fns, poll_seconds: float = 0.0) -> None:
-    """A worker process: owns ``env_fns``' envs, answers reset/step/close."""
+def _exit_with(pid: int) -> None:
+    """In an env worker: exit the moment process ``pid`` (the training process) has, however it
+    died. Without this, a worker busy in a step notices only at its next send, and its forkserver
+    outlives the training process as long as any worker does (each holds the server's alive pipe)."""
+    try:
+        pidfd = os.pidfd_open(pid)  # readable once the process has exited (Linux 5.3+)
+    except (AttributeError, OSError):
+        pidfd = None
+
+    def watch():
+        if pidfd is not None:
+            select.select([pidfd], [], [])
+        else:
+            while True:
+                time.sleep(1.0)
+                try:
+                    os.kill(pid, 0)
+                except ProcessLookupError:
+                    break
+                except PermissionError:
+                    pass
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-training", daemon=True).start()
+
+
+def _worker(conn, env_fns, poll_seconds: float = 0.0, parent: int | None = None) -> None:
+    """A worker process: owns ``env_fns``' envs, answers reset/step/close; exits with ``parent``."""
+    if parent is not None:
+        _exit_with(parent)
     try:
         slots = EnvSlots(env_fns)
         conn.send(("ok", (slots.single_observation_space, slots.single_action_space)))
@@ -177,7 +208,7 @@ class ProcessEnvSlots:
             parent, child = ctx.Pipe()
             # cloudpickled, as Gymnasium's AsyncVectorEnv sends them: env fns may be closures
             fns = [CloudpickleWrapper(env_fns[i]) for i in block]
-            proc = ctx.Process(target=_worker, args=(child, fns, poll_seconds), daemon=True)
+            proc = ctx.Process(target=_worker, args=(child, fns, poll_seconds, os.getpid()), daemon=True)
             proc.start()
             child.close()
             self.conns.append(parent)
