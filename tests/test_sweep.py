@@ -88,6 +88,9 @@ def test_local_sweep_runs_the_grid_then_skips_it_and_refuses_a_changed_grid(tmp_
 
 
 def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
+    """SIGKILL of the sweep alone (as a lost SSH connection's hang-up does not always reach the
+    trains): every train it started stops within 10 s (PR_SET_PDEATHSIG), and a re-run resumes."""
+    psutil = pytest.importorskip("psutil")
     grid = _grid(tmp_path)
     out = tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "sweep", str(grid), "--no-report"],
@@ -99,12 +102,18 @@ def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
                 break
             time.sleep(0.1)
         assert proc.poll() is None, proc.stderr.read().decode()
-        os.killpg(proc.pid, signal.SIGKILL)  # the sweep and every train it started
+        started = psutil.Process(proc.pid).children(recursive=True)
+        assert sum("sipp_pomdp train" in " ".join(p.cmdline()) for p in started) == 2  # one a core
+        os.kill(proc.pid, signal.SIGKILL)  # the sweep only
         proc.wait()
+        gone, alive = psutil.wait_procs(started, timeout=10)
+        assert not alive, [(p.pid, p.name()) for p in alive]
     finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)  # whatever is left of its group
+        except ProcessLookupError:
+            pass
+        proc.wait()
     assert not all((out / n / "final.pt").is_file() for n in RUNS)
     states = plan(load_grid(grid))
     assert "resume" in states.values()  # the run that had written a row
