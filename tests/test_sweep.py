@@ -4,6 +4,7 @@ local Ray, killed and resumed, refused when it changed; grid-file errors with th
 import csv
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -13,7 +14,8 @@ import pytest
 import yaml
 
 from sipp_pomdp.run.config import resolve_config, with_precision
-from sipp_pomdp.run.sweep import GridError, check_shared_folder, load_grid, local_slots, plan, sweeps_dir
+from sipp_pomdp.run.sweep import (RAY_LOOPBACK_ENV, GridError, check_shared_folder, load_grid, local_slots, plan,
+                                  sweeps_dir)
 
 TASKS = ["goal", "goal_tunnel"]
 AGENTS = ["ppo", "sipp_replay"]
@@ -166,6 +168,87 @@ def test_ray_sweep_runs_the_grid_on_a_local_ray_and_retries_a_dead_worker(tmp_pa
     assert len(killed) == 1
     log = (out / "logs" / f"{killed[0]}.log").read_text()
     assert log.count("$ sipp-pomdp train") == 2 and "$ sipp-pomdp train --resume" in log
+
+
+ONE_RUN_GRID = """\
+tasks: [goal]
+agents: [ppo]
+seeds: [0]
+budget: 384
+num_envs: 2
+set:
+  ppo.n_steps: 64
+  ppo.epochs: 1
+  train.checkpoint_every: 128
+out: {out}
+"""
+
+
+def _is_loopback(ip: str) -> bool:
+    import ipaddress
+
+    address = ipaddress.ip_address(ip)
+    return address.is_loopback or (address.version == 6 and address.ipv4_mapped is not None
+                                   and address.ipv4_mapped.is_loopback)
+
+
+# Ray's two agents wait out a hard-coded 60 s timeout of their last report to the dead GCS
+# (ray/_private/process_watcher.py, publish_error_to_driver) before they exit; they train nothing.
+RAY_AGENTS = ("ray::DashboardAgent", "ray::RuntimeEnvAgent")
+
+
+def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_driver(tmp_path):
+    """Issue 25: every socket a Ray that the sweep starts itself listens on is on loopback; when
+    the driver is killed with SIGKILL, its train, the train's env workers and Ray's own processes
+    exit within 10 s (Ray's two agents within 70 s); the sweep run again resumes the run with no
+    row lost or twice."""
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
+    psutil = pytest.importorskip("psutil")
+    grid = _grid(tmp_path, ONE_RUN_GRID)
+    run_dir = tmp_path / "out" / "goal-ppo-seed0"
+    env = {k: v for k, v in os.environ.items() if k not in ("RAY_ADDRESS", RAY_LOOPBACK_ENV)}
+    sweep = [sys.executable, "-m", "sipp_pomdp", "sweep", str(grid), "--backend", "ray", "--cores-per-run", "2",
+             "--no-report", "--refresh", "1"]
+    proc = subprocess.Popen(sweep, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, start_new_session=True)
+    started = []
+    try:
+        deadline = time.monotonic() + 300
+        while proc.poll() is None and time.monotonic() < deadline:
+            if (run_dir / "metrics.csv").is_file() and _live_steps(run_dir):
+                break
+            time.sleep(0.1)
+        assert proc.poll() is None, proc.stderr.read().decode()
+        started = psutil.Process(proc.pid).children(recursive=True)
+        names = " ".join(" ".join(p.cmdline()) for p in started)
+        assert "gcs_server" in names and "raylet" in names and "sipp_pomdp train" in names, names
+        listening = [(p.name(), c.laddr.ip, c.laddr.port) for p in [psutil.Process(proc.pid), *started]
+                     for c in p.net_connections(kind="inet")
+                     if c.status == psutil.CONN_LISTEN or (c.type == socket.SOCK_DGRAM and c.laddr)]
+        assert listening and all(_is_loopback(ip) for _, ip, _ in listening), listening
+        agents = [p for p in started if p.name() in RAY_AGENTS]
+        os.kill(proc.pid, signal.SIGKILL)  # the driver alone: no terminal's hang-up, no group kill
+        proc.wait()
+        killed = time.monotonic()
+        gone, alive = psutil.wait_procs([p for p in started if p not in agents], timeout=10)
+        assert not alive, [(p.pid, p.name()) for p in alive]
+        assert not (run_dir / "final.pt").exists()
+        # run again (on the local backend: the resume is the same, without a second Ray's start)
+        again = subprocess.run([*sweep[:5], "--backend", "local", *sweep[7:]], capture_output=True, text=True,
+                               timeout=600, env=env)
+        assert again.returncode == 0, again.stdout + again.stderr
+        gone, alive = psutil.wait_procs(agents, timeout=max(0.0, killed + 70 - time.monotonic()))
+        assert not alive, [(p.pid, p.name()) for p in alive]
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        for p in started:
+            try:
+                p.kill()
+            except psutil.Error:
+                pass
+    assert _live_steps(run_dir) == [128, 256, 384]  # resumed: no row lost, none twice
+    assert (run_dir / "metrics.csv").read_text().count("live_steps") == 1
+    assert "$ sipp-pomdp train --resume" in (tmp_path / "out" / "logs" / "goal-ppo-seed0.log").read_text()
 
 
 def test_a_ray_worker_that_cannot_see_the_sweep_folder_fails_clearly(tmp_path):

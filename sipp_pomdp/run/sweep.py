@@ -707,17 +707,30 @@ def ray_train(cell: Cell, cpus: int, device: str, token: str) -> str:
     return socket.gethostname()
 
 
+# Ray (2.61) binds its servers to every interface unless its node address is 127.0.0.1, and ray.init
+# turns a node address of 127.0.0.1 into this machine's network address, except in the single-machine
+# mode it runs on macOS and Windows, which this variable (read when ray is imported) selects on Linux.
+RAY_LOOPBACK_ENV = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
+
+
 def run_ray(cells: list[Cell], states: dict[str, str], display: Display, out: Path, address: str | None,
             cores_per_run: int, gpus_per_run: float, retries: int) -> None:
+    own = address is None and not os.environ.get("RAY_ADDRESS")  # no cluster named: a Ray of the sweep's own
+    if own and "ray" not in sys.modules:
+        os.environ.setdefault(RAY_LOOPBACK_ENV, "0")  # before ray is imported, which reads it
     try:
         import ray  # here: Ray is optional (the ray extra)
     except ImportError:
         raise GridError("--backend ray needs Ray: pip install 'sipp-pomdp[ray]'") from None
     if not ray.is_initialized():
         try:
-            ray.init(address=address, include_dashboard=False, log_to_driver=False)
+            # "local": a new Ray on this machine, never one found running here
+            ray.init(address="local" if own else address, include_dashboard=False, log_to_driver=False)
         except (ConnectionError, ValueError, RuntimeError) as exc:
             raise GridError(f"cannot start or reach Ray{f' at {address}' if address else ''}: {exc}") from None
+        if own and ray.util.get_node_ip_address() != "127.0.0.1":
+            display.event(f"warning: this sweep's Ray listens on every interface ({RAY_LOOPBACK_ENV} is "
+                          f"{os.environ.get(RAY_LOOPBACK_ENV)!r}, or ray was imported before the sweep set it)")
     token = uuid.uuid4().hex
     atomic_write(out / TOKEN_FILE, token + "\n")
     remote = ray.remote(num_cpus=cores_per_run, num_gpus=gpus_per_run, max_retries=retries)(ray_train)
