@@ -251,6 +251,62 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
     assert "$ sipp-pomdp train --resume" in (tmp_path / "out" / "logs" / "goal-ppo-seed0.log").read_text()
 
 
+HEAD = """
+import os, sys, time
+os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"  # on loopback, as the sweep's own Ray
+import ray
+ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
+print(ray.get_runtime_context().gcs_address, flush=True)
+time.sleep(600)
+"""
+
+
+def test_a_cluster_stops_the_train_of_a_sweep_whose_driver_was_killed(tmp_path):
+    """Issue 25: on a cluster (--address), the sweep killed with SIGKILL leaves a task without its
+    driver; Ray stops the task's worker, and its train (PR_SET_PDEATHSIG) and env workers go with
+    it, within 10 s, while the cluster itself lives on."""
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
+    psutil = pytest.importorskip("psutil")
+    grid = _grid(tmp_path, ONE_RUN_GRID)
+    run_dir = tmp_path / "out" / "goal-ppo-seed0"
+    env = {**{k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}, RAY_LOOPBACK_ENV: "0"}
+    head = subprocess.Popen([sys.executable, "-c", HEAD], stdout=subprocess.PIPE, text=True, env=env,
+                            start_new_session=True)
+    cluster, sweep = [], None
+    try:
+        address = head.stdout.readline().strip()
+        assert address, "the test's Ray head did not start"
+        sweep = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "sweep", str(grid), "--backend", "ray",
+                                  "--address", address, "--cores-per-run", "2", "--no-report", "--refresh", "1"],
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, start_new_session=True)
+        deadline = time.monotonic() + 300
+        while sweep.poll() is None and time.monotonic() < deadline:
+            if (run_dir / "metrics.csv").is_file() and _live_steps(run_dir):
+                break
+            time.sleep(0.1)
+        assert sweep.poll() is None, sweep.stderr.read().decode()
+        cluster = psutil.Process(head.pid).children(recursive=True)
+        trains = [p for p in cluster if "sipp_pomdp train" in " ".join(p.cmdline())]
+        assert len(trains) == 1, [" ".join(p.cmdline()) for p in cluster]
+        task = [trains[0].parent(), trains[0], *trains[0].children(recursive=True)]  # Ray's worker, train, env workers
+        os.kill(sweep.pid, signal.SIGKILL)
+        sweep.wait()
+        gone, alive = psutil.wait_procs(task, timeout=10)
+        assert not alive, [(p.pid, p.name()) for p in alive]
+        assert head.poll() is None and any(p.is_running() and p.name() == "raylet" for p in cluster)
+    finally:
+        for proc in (sweep, head):
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+                proc.wait()
+        for p in cluster:
+            try:
+                p.kill()
+            except psutil.Error:
+                pass
+    assert _live_steps(run_dir) and not (run_dir / "final.pt").exists()
+
+
 def test_a_ray_worker_that_cannot_see_the_sweep_folder_fails_clearly(tmp_path):
     (tmp_path / ".sweep").write_text("the driver's token\n")
     check_shared_folder(tmp_path, "the driver's token")
