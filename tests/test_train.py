@@ -113,6 +113,29 @@ def test_a_run_in_training_is_refused_to_train_but_read_by_evaluate(short_run, t
         assert result.returncode == 0, result.stderr
 
 
+def test_metrics_record_the_resident_memory_of_the_training_process_and_its_env_workers(short_run):
+    """Issue 25 item 5: rss_mb in every row, a positive number of MB."""
+    rows = _rows(short_run)
+    assert rows and all(float(r["rss_mb"]) > 0 for r in rows), [r["rss_mb"] for r in rows]
+
+
+def test_tree_rss_counts_the_processes_below_this_one():
+    from sipp_pomdp.run.train import tree_rss_mb
+
+    if not os.path.isdir("/proc"):
+        pytest.skip("no /proc here: rss_mb is empty")
+    alone = tree_rss_mb()
+    child = subprocess.Popen([sys.executable, "-c", "import sys, time\nb = b'x' * (200 * 2**20)\n"
+                              "print('ready', flush=True)\ntime.sleep(60)"], stdout=subprocess.PIPE, text=True)
+    try:
+        assert child.stdout.readline().strip() == "ready"
+        assert tree_rss_mb() - alone > 190  # the child's 200 MB, touched
+        assert 190 < tree_rss_mb(child.pid) < 300  # the child alone
+    finally:
+        child.kill()
+        child.wait()
+
+
 def _train_and_kill(run_dir: Path) -> None:
     args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
     proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],

@@ -30,7 +30,7 @@ BASE_COLUMNS = [
     "episode_length", "sps", "replay_fraction", "buffer_size", "buffer_min_return", "lr", "loss", "policy_loss",
     "value_loss", "entropy", "approx_kl", "clip_fraction", "grad_norm", "explained_variance", "wall_time",
     "replay_logp", "replay_match", "replays_completed", "replay_reward_per_episode", "buffer_mean_length",
-    "buffer_mean_age",
+    "buffer_mean_age", "rss_mb",
 ]
 #: the column that keys metrics.csv's rows: a rollout whose every slot replays adds no live steps,
 #: so two rows may share live_steps, never an iteration

@@ -24,6 +24,7 @@ unless its learning rate anneals over the old one.
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 from pathlib import Path
@@ -122,6 +123,35 @@ def _training_videos(run_dir: Path, config: dict, every: int, live_steps: int) -
     videos = TrainingVideos(run_dir, config, every, seed=EVAL_SEED_BASE)
     videos.next_step = (live_steps // every + 1) * every  # a resumed run does not redo earlier videos
     return videos
+
+
+def tree_rss_mb(pid: int | None = None) -> float | None:
+    """Resident memory of process ``pid`` (this one) and of every process below it (its env
+    workers and their forkserver), in MB: the sum of their RSS from /proc, so a page two of them
+    share counts twice. None where there is no /proc."""
+    pid = os.getpid() if pid is None else pid
+    children: dict[int, list[int]] = {}
+    try:
+        names = os.listdir("/proc")
+    except OSError:
+        return None
+    for name in names:
+        if name.isdigit():
+            try:
+                with open(f"/proc/{name}/stat") as f:
+                    children.setdefault(int(f.read().rsplit(")", 1)[1].split()[1]), []).append(int(name))
+            except (OSError, IndexError, ValueError):
+                continue  # gone meanwhile
+    pages, todo = 0, [pid]
+    while todo:
+        p = todo.pop()
+        todo += children.get(p, [])
+        try:
+            with open(f"/proc/{p}/statm") as f:
+                pages += int(f.read().split()[1])
+        except (OSError, IndexError, ValueError):
+            continue
+    return pages * os.sysconf("SC_PAGE_SIZE") / 2**20 if pages else None
 
 
 def train(config: dict, run_dir, device: str = "cpu", resume: bool = False, progress: bool = True,
@@ -225,7 +255,7 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
                 "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
                 "buffer_mean_length": ppo.buffer.mean_length() if ppo.buffer is not None else None,
                 "buffer_mean_age": ppo.buffer.mean_age(ppo.live_steps) if ppo.buffer is not None else None,
-                "lr": lr, "wall_time": wall_time,
+                "lr": lr, "wall_time": wall_time, "rss_mb": tree_rss_mb(),
                 **{k: losses[k] for k in columns if k in losses},
             }
             if "intrinsic_reward" in rollout:
