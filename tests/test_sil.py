@@ -78,6 +78,7 @@ def test_the_sil_loss_matches_a_hand_computation():
                                torch.tensor(weights), clip=1.0, max_nlogp=cap, value_coef=value_coef,
                                ent_coef=ent_coef, min_batch=min_batch)
         expected, policy, value = by_hand(min_batch)
+        # float32 vs Python's float64: loss, policy and value measured <= 9.6e-8 relative apart
         assert loss.item() == pytest.approx(expected, rel=1e-6)
         assert stats["policy_loss"].item() == pytest.approx(policy, rel=1e-6)
         assert stats["value_loss"].item() == pytest.approx(value, rel=1e-6)
@@ -88,7 +89,7 @@ def test_the_sil_loss_matches_a_hand_computation():
         n = max(3, min_batch)
         gap = np.array(returns) - np.array(values)
         want = -0.5 * value_coef * np.array(weights) * np.clip(gap, 0, 1) / n
-        assert v.grad.numpy() == pytest.approx(want, rel=1e-5)
+        assert v.grad.numpy() == pytest.approx(want, rel=1e-6)  # float32 vs float64: measured 6.9e-8 relative
 
 
 def test_the_cap_bounds_the_loss_but_not_its_gradient():
@@ -103,7 +104,7 @@ def test_the_cap_bounds_the_loss_but_not_its_gradient():
     plain, _ = sil_loss(logits, *args, clip=1.0, max_nlogp=100.0, value_coef=0.0, ent_coef=0.0, min_batch=1)
     plain.backward()
     assert capped.item() == pytest.approx(1.0) and plain.item() > 3.0
-    assert torch.allclose(grad_capped, logits.grad)
+    assert torch.equal(grad_capped, logits.grad)  # the same graph and kernels: the capped correction is detached
 
 
 # --------------------------------------------------------------------------- the buffer
@@ -116,8 +117,9 @@ def test_only_rewarded_episodes_are_kept_with_their_discounted_returns():
     assert sil.offer(_episode(3, [0.0, 0.0, 0.0, 1.0]))
     assert sil.offer(_episode(4, [-3.0, 2.0]))  # a positive reward, as the authors' test (r > 0), clipped to 1
     assert sil.buffer.steps == 6 and len(sil.buffer) == 2
-    assert sil.buffer.episodes[0].returns.tolist() == pytest.approx([0.729, 0.81, 0.9, 1.0])
-    assert sil.buffer.episodes[1].returns.tolist() == pytest.approx([-1.0 + 0.9, 1.0])
+    # float32 returns vs decimals: measured 3.8e-8 relative apart
+    assert sil.buffer.episodes[0].returns.tolist() == pytest.approx([0.729, 0.81, 0.9, 1.0], rel=1e-6)
+    assert sil.buffer.episodes[1].returns.tolist() == pytest.approx([-1.0 + 0.9, 1.0], rel=1e-6)
     assert discounted_returns(np.array([1.0, 0.0, 2.0]), 0.5).tolist() == [1.5, 1.0, 2.0]
     assert len(sil.buffer.episodes[0].frames) == 4  # single frames, one per step (not the final obs)
 
@@ -131,7 +133,7 @@ def test_a_full_buffer_evicts_whole_oldest_episodes_and_keeps_the_others_priorit
     buffer.add(SILEpisode(np.full((3, 2, 2, 3), 3, np.uint8), np.zeros(3, np.int64), np.ones(3, np.float32)))
     assert [int(e.frames[0, 0, 0, 0]) for e in buffer.episodes] == [2, 3]  # 4 + 4 + 3 > 10: episode 1 went
     assert buffer.steps == 7
-    assert buffer.priorities.tolist() == pytest.approx([0.1, 0.2, 0.3, 0.4, 1.0, 1.0, 1.0])
+    assert buffer.priorities.tolist() == [0.1, 0.2, 0.3, 0.4, 1.0, 1.0, 1.0]  # as written: no arithmetic
     episodes, steps = buffer.locate(np.arange(7))
     assert episodes.tolist() == [0, 0, 0, 0, 1, 1, 1] and steps.tolist() == [0, 1, 2, 3, 0, 1, 2]
     buffer.add(SILEpisode(np.full((12, 2, 2, 3), 4, np.uint8), np.zeros(12, np.int64), np.ones(12, np.float32)))
@@ -151,7 +153,7 @@ def test_stored_stacks_are_the_stacks_the_live_episodes_showed():
     order = [(slice(0, 6), 0), (slice(0, 6), 1), (slice(6, 12), 0), (slice(6, 12), 1)]  # the order they ended
     assert np.array_equal(obs, np.concatenate([s.obs[t, i].numpy() for t, i in order]))
     assert np.array_equal(actions, np.concatenate([s.actions[t, i].numpy() for t, i in order]))
-    assert returns[:6].tolist() == pytest.approx([0.99 ** k for k in range(5, -1, -1)])
+    assert returns[:6].tolist() == pytest.approx([0.99 ** k for k in range(5, -1, -1)], rel=1e-6)  # float32: 3e-8
 
 
 # --------------------------------------------------------------------------- sampling
@@ -165,6 +167,7 @@ def test_steps_are_drawn_by_clipped_advantage_to_the_0_6_with_importance_weights
     assert buffer.probabilities() == pytest.approx(p ** 0.6 / (p ** 0.6).sum())
     idx, weights = buffer.sample(40000, beta=0.1, rng=np.random.default_rng(0))
     counts = np.bincount(idx, minlength=4) / 40000
+    # sampling noise: a share's standard deviation is at most 0.0025 (seed 0: 0.005 off); 0.01 is 4 of them
     assert counts == pytest.approx(p ** 0.6 / (p ** 0.6).sum(), abs=0.01)
     probs = buffer.probabilities()
     want = (4 * probs) ** -0.1 / (4 * probs.min()) ** -0.1  # (N P(i))^-beta over the largest
@@ -191,7 +194,9 @@ def test_an_update_writes_the_clipped_advantages_it_computed_back_as_priorities(
     changed = sil.buffer.priorities != 1.0
     assert 20 < changed.sum() < 64  # the steps drawn (with replacement), and only they
     want = np.maximum(np.clip(returns - before, 0.0, 1.0), 1e-6)
-    assert sil.buffer.priorities[changed] == pytest.approx(want[changed], rel=1e-4)
+    # values of a batch of 120 vs the update's 64: measured equal here (AVX2 EPYC, 6 seeds), but other
+    # batch sizes took other kernels and differed by up to 1.6e-6 (test_ppo, same CPU); 10x that
+    assert sil.buffer.priorities[changed] == pytest.approx(want[changed], rel=0, abs=1.6e-5)
 
 
 def test_sil_updates_start_once_more_than_100_steps_are_stored():
