@@ -122,7 +122,7 @@ def test_raw_episode_scores_are_in_info(backend):
             rewards_seen.append(reward)
             if "episode" in info:
                 done = info["_episode"]
-                np.testing.assert_allclose(info["episode"]["r"][done], running[done])
+                np.testing.assert_array_equal(info["episode"]["r"][done], running[done])  # integer scores: exact sums
                 scores += list(info["episode"]["r"][done])
                 running[done] = 0
         assert len(scores) >= 2
