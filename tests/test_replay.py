@@ -122,7 +122,9 @@ def test_a_slot_mid_replay_at_the_rollouts_end_bootstraps_from_the_replayed_stac
         expected = ppo.model(stack)[1]
         live = ppo.model(torch.from_numpy(ppo.live_obs[i][None]))[1]
     assert _tag_and_step(ppo.replay.observation(i)[-1])[0] == 1
-    torch.testing.assert_close(ppo.next_value[i:i + 1], expected, rtol=1e-4, atol=1e-5)  # batch of 3 vs of 1
+    # a batch of 3 vs of 1: measured up to 1.4e-12 apart (AVX2 EPYC, seeds 4-9; the nearly black replayed
+    # stacks give values of ~1e-5, so the old atol 1e-5 was their size); the live values are >= 0.013 away
+    torch.testing.assert_close(ppo.next_value[i:i + 1], expected, rtol=0, atol=1.5e-11)
     assert not torch.allclose(expected, live)
 
 
@@ -216,9 +218,10 @@ def test_the_draw_reproduces_the_rollouts_recorded_before_the_segment_draw():
         s = ppo.storage
         assert np.array_equal(s.actions.numpy(), expected["actions"][r])
         assert np.array_equal(s.replayed.numpy(), expected["replayed"][r])
-        np.testing.assert_allclose(s.rewards.numpy(), expected["rewards"][r], rtol=0, atol=1e-5)
+        # recorded on the AMX Xeon; on an AVX2 EPYC rewards measured 1.9e-7 and log-probs 2.4e-7 off
+        np.testing.assert_allclose(s.rewards.numpy(), expected["rewards"][r], rtol=0, atol=2e-6)
         assert np.array_equal(s.ends.numpy(), expected["ends"][r])
-        np.testing.assert_allclose(s.logprobs.numpy(), expected["logprobs"][r], rtol=0, atol=1e-5)
+        np.testing.assert_allclose(s.logprobs.numpy(), expected["logprobs"][r], rtol=0, atol=2.5e-6)
         assert np.array_equal(s.obs.reshape(25, 3, -1).sum(-1, dtype=torch.int64).numpy(), expected["obs_sum"][r])
     assert (ppo.live_steps, ppo.replayed_steps) == (int(expected["live_steps"]), int(expected["replayed_steps"]))
 
@@ -257,7 +260,8 @@ def test_collect_reports_how_well_the_policy_imitates_the_replayed_actions():
         with torch.no_grad():
             logits = ppo.model(ppo.storage.obs[replayed])[0]
         expected = torch.distributions.Categorical(logits=logits).log_prob(ppo.storage.actions[replayed])
-        assert stats["replay_logp_sum"] == pytest.approx(float(expected.sum()), rel=1e-4)
+        # the collection's batches vs the replayed steps alone: measured 1.5e-7 relative (seeds 3-6)
+        assert stats["replay_logp_sum"] == pytest.approx(float(expected.sum()), rel=1.5e-6)
         assert stats["replay_logp_sum"] < 0  # an untrained policy is near uniform over 9 actions
         match = int((logits.argmax(dim=1) == ppo.storage.actions[replayed]).sum())
         assert stats["replay_match_sum"] == match
