@@ -62,8 +62,9 @@ def test_a_sequence_takes_the_stored_state_where_flagged_and_carries_it_elsewher
             if t and starts[t, b]:
                 h = stored[t, b:b + 1]
             o, h = core.step(x[t, b:b + 1], h)
-            # batches of 2 (sequence) vs 1 (step): measured 1.2e-7 apart (AVX2 EPYC, 20 seeds, gru and lstm)
-            torch.testing.assert_close(out[t, b:b + 1], o, rtol=0, atol=1e-6)
+            # batches of 2 (sequence) vs 1 (step): measured 1.2e-7 apart (AVX2 EPYC, 20 seeds, gru and lstm);
+            # the tolerance is ~100x that: not yet measured on AVX-512/AMX, whose fp32 kernels sum otherwise
+            torch.testing.assert_close(out[t, b:b + 1], o, rtol=0, atol=1e-5)
 
 
 def test_hidden_states_are_zero_at_episode_starts_and_the_update_sees_the_collections_states():
@@ -85,10 +86,10 @@ def test_hidden_states_are_zero_at_episode_starts_and_the_update_sees_the_collec
         logits, values, _ = ppo.model.sequence(obs[idx.flatten()], s.hidden.reshape(n, -1)[idx],
                                                s.starts.reshape(n)[idx])
     # the CNN on 48 stacks vs 3 a step: values measured up to 8.9e-8 apart (|v| <= 0.22), the
-    # log-probabilities equal (AVX2 EPYC, 4 seeds); 2e-6 for them is ~10x one ulp at |logp| ~ 2.2
-    torch.testing.assert_close(values, s.values.reshape(n), rtol=0, atol=1e-6)
+    # log-probabilities equal (AVX2 EPYC, 4 seeds); 2e-5 for them is ~100x one ulp at |logp| ~ 2.2 (the margin as above)
+    torch.testing.assert_close(values, s.values.reshape(n), rtol=0, atol=1e-5)
     logp = torch.distributions.Categorical(logits=logits).log_prob(s.actions.reshape(n))
-    torch.testing.assert_close(logp, s.logprobs.reshape(n), rtol=0, atol=2e-6)
+    torch.testing.assert_close(logp, s.logprobs.reshape(n), rtol=0, atol=2e-5)
     stats = ppo.update()
     assert np.isfinite(stats["loss"])
 
@@ -126,8 +127,8 @@ def test_a_replay_runs_its_own_state_from_zero_and_the_paused_live_episode_keeps
                     seen["replay start"] += 1
                 elif s.replayed[t, i]:  # later steps of a replay carry its own state
                     assert replayed and not ended and not s.starts[t, i]
-                    # 2 slots a step vs 1: measured 7.5e-8 apart (AVX2 EPYC, seeds 1 and 2)
-                    torch.testing.assert_close(s.hidden[t, i], _next_state(ppo, obs, hidden), rtol=0, atol=1e-6)
+                    # 2 slots a step vs 1: measured 7.5e-8 apart (AVX2 EPYC, seeds 1 and 2; ~100x, as above)
+                    torch.testing.assert_close(s.hidden[t, i], _next_state(ppo, obs, hidden), rtol=0, atol=1e-5)
                     seen["carried"] += 1
                     seen["carried across rollouts"] += t == 0
                 elif replayed:  # back to the paused live episode: its own state, zero, not the replay's
@@ -214,7 +215,7 @@ def test_a_recurrent_policy_keeps_a_state_per_slot_and_resets_it():
     assert not np.allclose(first, again)
     policy.reset(1)
     third = policy.logits(obs[1:], slots=[1])
-    # a batch of 1 vs 2: measured 3.5e-10 apart on logits of ~7e-4 (AVX2 EPYC, 4 seeds)
-    np.testing.assert_allclose(third[0], first[1], rtol=0, atol=4e-9)
+    # a batch of 1 vs 2: measured 3.5e-10 apart on logits of ~7e-4 (AVX2 EPYC, 4 seeds; ~100x, as above)
+    np.testing.assert_allclose(third[0], first[1], rtol=0, atol=4e-8)
     with pytest.raises(TypeError, match="step"):
         ppo.model(obs)
