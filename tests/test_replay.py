@@ -123,7 +123,8 @@ def test_a_slot_mid_replay_at_the_rollouts_end_bootstraps_from_the_replayed_stac
         live = ppo.model(torch.from_numpy(ppo.live_obs[i][None]))[1]
     assert _tag_and_step(ppo.replay.observation(i)[-1])[0] == 1
     # a batch of 3 vs of 1: measured up to 1.4e-12 apart (AVX2 EPYC, seeds 4-9; the nearly black replayed
-    # stacks give values of ~1e-5, so the old atol 1e-5 was their size); the live values are >= 0.013 away; atol ~100x the measured (not yet measured on AVX-512/AMX)
+    # stacks give values of ~1e-5, so the old atol 1e-5 was their size); the live values are >= 0.013
+    # away; atol ~100x the measured, as it is not yet measured on AVX-512/AMX
     torch.testing.assert_close(ppo.next_value[i:i + 1], expected, rtol=0, atol=1.5e-10)
     assert not torch.allclose(expected, live)
 
@@ -260,7 +261,8 @@ def test_collect_reports_how_well_the_policy_imitates_the_replayed_actions():
         with torch.no_grad():
             logits = ppo.model(ppo.storage.obs[replayed])[0]
         expected = torch.distributions.Categorical(logits=logits).log_prob(ppo.storage.actions[replayed])
-        # the collection's batches vs the replayed steps alone: measured 1.5e-7 relative (seeds 3-6; ~100x for AVX-512/AMX, not yet measured there)
+        # the collection's batches vs the replayed steps alone: measured 1.5e-7 relative (seeds 3-6);
+        # ~100x that, as it is not yet measured on AVX-512/AMX
         assert stats["replay_logp_sum"] == pytest.approx(float(expected.sum()), rel=1.5e-5)
         assert stats["replay_logp_sum"] < 0  # an untrained policy is near uniform over 9 actions
         match = int((logits.argmax(dim=1) == ppo.storage.actions[replayed]).sum())
