@@ -23,6 +23,6 @@ def load_policy(path_or_run_dir, device: str = "cpu"):
     state = checkpoint.load(checkpoint.find_checkpoint(path_or_run_dir), map_location=device)
     model = ActorCritic(tuple(state["obs_shape"]), state["num_actions"], intrinsic_value=state["intrinsic_value"],
                         channels_last=str(device).startswith("cpu"),
-                        memory=state["config"]["agent"]["ppo"].get("memory", "none"))
+                        memory=state["config"]["agent"].get("ppo", {}).get("memory", "none"))  # none before it
     model.load_state_dict(checkpoint.model_state(state))
     return Policy(model.to(device)), state["config"]
