@@ -372,9 +372,9 @@ def test_a_grid_starts_task_by_task_and_seed_by_seed():
     """So a long grid stopped part-way has whole tasks, each with every agent on the same seeds."""
     cells = load_grid(sweeps_dir() / "hard_tasks.yaml")
     assert [(c.env_name, c.agent, c.seed) for c in cells[:4]] == [
-        ("goal_on_wall", "ppo", 0), ("goal_on_wall", "sipp_replay", 0),
-        ("goal_on_wall", "ppo", 1), ("goal_on_wall", "sipp_replay", 1)]
-    assert [c.env_name for c in cells] == ["goal_on_wall"] * 6 + ["goal_occluded_tunnel"] * 6
+        ("goal_on_wall", "ppo", 0), ("goal_on_wall", "sipp_replay", 0), ("goal_on_wall", "sil_ppo", 0),
+        ("goal_on_wall", "ppo", 1)]
+    assert [c.env_name for c in cells] == ["goal_on_wall"] * 9 + ["goal_occluded_tunnel"] * 9
     assert {c.config["total_steps"] for c in cells} == {1_000_000}
     assert {c.config["train"]["checkpoint_every"] for c in cells} == {20_000}
 
