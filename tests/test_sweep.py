@@ -174,7 +174,7 @@ ONE_RUN_GRID = """\
 tasks: [goal]
 agents: [ppo]
 seeds: [0]
-budget: 384
+budget: 1280
 num_envs: 2
 set:
   ppo.n_steps: 64
@@ -221,6 +221,11 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
         started = psutil.Process(proc.pid).children(recursive=True)
         names = " ".join(" ".join(p.cmdline()) for p in started)
         assert "gcs_server" in names and "raylet" in names and "sipp_pomdp train" in names, names
+        # the train waits while the sockets are listed and its driver killed: on a quiet machine it
+        # finished its budget during the listing once, and a finished run tests no kill (10 rows of room too)
+        trains = [p for p in started if "sipp_pomdp train" in " ".join(p.cmdline())]
+        for p in trains:
+            p.suspend()
         listening = [(p.name(), c.laddr.ip, c.laddr.port) for p in [psutil.Process(proc.pid), *started]
                      for c in p.net_connections(kind="inet")
                      if c.status == psutil.CONN_LISTEN or (c.type == socket.SOCK_DGRAM and c.laddr)]
@@ -229,6 +234,8 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
         os.kill(proc.pid, signal.SIGKILL)  # the driver alone: no terminal's hang-up, no group kill
         proc.wait()
         killed = time.monotonic()
+        for p in trains:  # it may now see its parent's death signal (SIGTERM waits while stopped)
+            p.resume()
         gone, alive = psutil.wait_procs([p for p in started if p not in agents], timeout=10)
         assert not alive, [(p.pid, p.name()) for p in alive]
         assert not (run_dir / "final.pt").exists()
@@ -246,7 +253,7 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
                 p.kill()
             except psutil.Error:
                 pass
-    assert _live_steps(run_dir) == [128, 256, 384]  # resumed: no row lost, none twice
+    assert _live_steps(run_dir) == list(range(128, 1281, 128))  # resumed: no row lost, none twice
     assert (run_dir / "metrics.csv").read_text().count("live_steps") == 1
     assert "$ sipp-pomdp train --resume" in (tmp_path / "out" / "logs" / "goal-ppo-seed0.log").read_text()
 
