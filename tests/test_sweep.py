@@ -52,6 +52,16 @@ def _live_steps(run_dir: Path) -> list[int]:
         return [int(row["live_steps"]) for row in csv.DictReader(f)]
 
 
+def _wait_for_a_row(sweep: subprocess.Popen, run_dir: Path, timeout: float = 300) -> None:
+    """Until the run has written a metrics row (so the sweep's train is under way), the sweep still running."""
+    deadline = time.monotonic() + timeout
+    while sweep.poll() is None and time.monotonic() < deadline:
+        if (run_dir / "metrics.csv").is_file() and _live_steps(run_dir):
+            break
+        time.sleep(0.1)
+    assert sweep.poll() is None, sweep.stderr.read().decode()
+
+
 def _assert_finished(out: Path) -> None:
     for name in RUNS:
         run_dir = out / name
@@ -212,12 +222,7 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
     proc = subprocess.Popen(sweep, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, start_new_session=True)
     started = []
     try:
-        deadline = time.monotonic() + 300
-        while proc.poll() is None and time.monotonic() < deadline:
-            if (run_dir / "metrics.csv").is_file() and _live_steps(run_dir):
-                break
-            time.sleep(0.1)
-        assert proc.poll() is None, proc.stderr.read().decode()
+        _wait_for_a_row(proc, run_dir)
         started = psutil.Process(proc.pid).children(recursive=True)
         names = " ".join(" ".join(p.cmdline()) for p in started)
         assert "gcs_server" in names and "raylet" in names and "sipp_pomdp train" in names, names
@@ -286,12 +291,7 @@ def test_a_cluster_stops_the_train_of_a_sweep_whose_driver_was_killed(tmp_path):
         sweep = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "sweep", str(grid), "--backend", "ray",
                                   "--address", address, "--cores-per-run", "2", "--no-report", "--refresh", "1"],
                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, start_new_session=True)
-        deadline = time.monotonic() + 300
-        while sweep.poll() is None and time.monotonic() < deadline:
-            if (run_dir / "metrics.csv").is_file() and _live_steps(run_dir):
-                break
-            time.sleep(0.1)
-        assert sweep.poll() is None, sweep.stderr.read().decode()
+        _wait_for_a_row(sweep, run_dir)
         cluster = psutil.Process(head.pid).children(recursive=True)
         trains = [p for p in cluster if "sipp_pomdp train" in " ".join(p.cmdline())]
         assert len(trains) == 1, [" ".join(p.cmdline()) for p in cluster]
