@@ -11,7 +11,7 @@ import yaml
 
 from sipp_pomdp.arena import config as arena_config
 from sipp_pomdp.arena.config import ArenaFileError, parse_arena_config
-from sipp_pomdp.arena.layout import GEOMS_PER_OBJECT, MAX_GEOMS
+from sipp_pomdp.arena.geometry import GEOMS_PER_OBJECT, MAX_GEOMS
 
 BOMB = "".join(f"{a}: &{a} [{', '.join([f'*{p}' if p else '1'] * 9)}]\n"
                for p, a in zip(["", *"abcdefgh"], "abcdefghi"))
@@ -91,7 +91,7 @@ def test_more_geoms_than_mujoco_holds_are_refused():
 
 def test_geoms_per_object_match_what_the_builders_make():
     from sipp_pomdp.arena.catalogue import CATALOGUE
-    from sipp_pomdp.arena.layout import Placed
+    from sipp_pomdp.arena.objects import Placed
     from sipp_pomdp.arena.world import build_world
 
     agent = Placed("Agent", (5, 0, 5), 0, (1, 1, 1), (1, 1, 1), -1, 0)

@@ -11,10 +11,14 @@ PACKAGE = Path(sipp_pomdp.__file__).parent
 
 
 def _imported_modules(path: Path, module_level_only: bool = False) -> set[str]:
-    """Every module a file imports, inside functions too unless ``module_level_only``;
-    ``from a import b`` counts a.b too."""
+    """Every module a file imports, inside functions and ``if TYPE_CHECKING:`` too unless
+    ``module_level_only``; ``from a import b`` counts a.b too."""
     package = "sipp_pomdp." + ".".join(path.relative_to(PACKAGE).with_suffix("").parts)
-    tree = ast.parse(path.read_text(), filename=str(path))
+    return _imports_in(path.read_text(), package, module_level_only, filename=str(path))
+
+
+def _imports_in(source: str, package: str, module_level_only: bool = False, filename: str = "<source>") -> set[str]:
+    tree = ast.parse(source, filename=filename)
     found = set()
     for node in tree.body if module_level_only else ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -88,31 +92,58 @@ def test_run_layer_is_the_only_meeting_place():
         assert not bad, f"{name} imports the run layer: {bad}"
 
 
-def test_no_import_cycle_among_module_level_imports():
-    modules = _modules()
-    graph = {name: {m for m in _sipp_imports(path, module_level_only=True) if m in modules and m != name}
-             for name, path in modules.items()}
+def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """One import cycle of ``graph`` (module -> the modules it imports), or None."""
     state: dict[str, int] = {}  # 1: on the current path, 2: done
 
-    def visit(name: str, path: list[str]) -> None:
+    def visit(name: str, path: list[str]) -> list[str] | None:
         state[name] = 1
-        for dep in sorted(graph[name]):
+        for dep in sorted(graph.get(name, ())):
             if state.get(dep) == 1:
-                cycle = path[path.index(dep):] + [dep] if dep in path else [name, dep]
-                raise AssertionError("import cycle: " + " -> ".join(cycle))
-            if dep not in state:
-                visit(dep, path + [dep])
+                return path[path.index(dep):] + [dep]
+            if dep not in state and (found := visit(dep, path + [dep])):
+                return found
         state[name] = 2
+        return None
 
     for name in sorted(graph):
-        if name not in state:
-            visit(name, [name])
+        if name not in state and (found := visit(name, [name])):
+            return found
+    return None
 
 
-def test_the_walker_sees_function_local_imports():
-    """The check above would pass vacuously if the walker missed imports inside functions."""
-    path = PACKAGE / "arena" / "config.py"
-    assert "sipp_pomdp.arena.layout" in _imported_modules(path)  # load_arena_config's local import
+def _graph(modules: dict[str, Path], module_level_only: bool) -> dict[str, set[str]]:
+    return {name: {m for m in _sipp_imports(path, module_level_only) if m in modules and m != name}
+            for name, path in modules.items()}
+
+
+def test_no_import_cycle_among_module_level_imports():
+    found = _cycle(_graph(_modules(), module_level_only=True))
+    assert found is None, "import cycle: " + " -> ".join(found)
+
+
+def test_arena_modules_import_in_one_direction():
+    """objects -> builders -> catalogue -> geometry -> config -> layout -> world -> env: no circle
+    among arena/'s modules even counting imports inside functions and under ``if TYPE_CHECKING:``
+    (a type-only or deferred dependency is still a dependency)."""
+    arena = {name: path for name, path in _modules().items() if _inside(name, "sipp_pomdp.arena")}
+    found = _cycle(_graph(arena, module_level_only=False))
+    assert found is None, "arena import circle: " + " -> ".join(found)
+
+
+def test_the_cycle_check_finds_a_circle():
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert _cycle({"a": {"b"}, "b": set(), "c": {"a", "b"}}) is None
+
+
+def test_the_walker_sees_function_local_and_type_checking_imports():
+    """The checks above would pass vacuously if the walker missed imports inside functions or
+    under ``if TYPE_CHECKING:``."""
+    path = PACKAGE / "cli" / "bench.py"
+    assert "sipp_pomdp.bench.train" in _imported_modules(path)  # a local import: torch waits for --help
+    assert "sipp_pomdp.bench.train" not in _imported_modules(path, module_level_only=True)
+    probe = "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from .layout import Placed\n"
+    assert "sipp_pomdp.arena.layout" in _imports_in(probe, "sipp_pomdp.arena.builders")
 
 
 def test_task_ids_are_the_task_files_and_todays_ids():

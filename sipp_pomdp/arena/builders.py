@@ -16,16 +16,12 @@ made of several convex geoms.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
 from sipp_pomdp.arena.look import UNLIT_MATERIAL
-
-if TYPE_CHECKING:  # layout and the catalogue import this module
-    from sipp_pomdp.arena.catalogue import ObjectType
-    from sipp_pomdp.arena.layout import Placed
+from sipp_pomdp.arena.objects import ObjectType, Placed
 
 BOX = mujoco.mjtGeom.mjGEOM_BOX
 SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE

@@ -22,9 +22,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from sipp_pomdp.arena.catalogue import CATALOGUE, canonical_name, supported_names
+from sipp_pomdp.arena.geometry import (ARENA_SIZE, GEOMS_PER_OBJECT, MAX_GEOMS, OVERLAP_MEMORY_LIMIT, overlap_memory,
+                                      overlapping_geom_pairs)
+from sipp_pomdp.arena.objects import Placed
 
 RANDOM = -1.0  # Animal-AI's "draw this component at random"
 MAX_FILE_BYTES = 2_000_000  # ~20,000 items; Animal-AI's competition files are a few kB
@@ -368,9 +372,7 @@ def parse_arena_config(text: str, path: str = "<string>", *, lenient: bool = Fal
         raise where.error(0, "nested too deeply") from None
     except MemoryError:
         raise where.error(0, "too large to hold in memory") from None
-    from sipp_pomdp.arena.layout import check_buildable  # layout imports this module
-
-    check_buildable(config)
+    _check_buildable(config)
     return config
 
 
@@ -415,6 +417,63 @@ def _config(root: Any, where: _Where, path: str, lenient: bool) -> ArenaConfig:
         raise where.error(_line_of(root, "randomizeArenas", root.line), f"expected true or false, got {_short(randomize)}",
                           field_name="randomizeArenas")
     return ArenaConfig(path=path, arenas=tuple(arenas), randomize_arenas=randomize, options=options)
+
+
+def _check_buildable(config: ArenaConfig) -> None:
+    """What ``layout_arena`` and MuJoCo would fail on, as ArenaFileErrors naming file and line
+    (so ``arena check`` catches it); warns on positions outside the arena or under the floor."""
+    for arena in config.arenas:
+        agents = [it for it in arena.items if it.name == "Agent"]
+        if len(agents) > 1:
+            raise ArenaFileError(f"{config.path}:{agents[1].line}: arena {arena.index}: {len(agents)} Agent "
+                                 "items; expected at most one")
+        geoms = sum(GEOMS_PER_OBJECT.get(it.name, 1) * it.copies for it in arena.items if it.name != "Agent")
+        if geoms > MAX_GEOMS:
+            raise ArenaFileError(f"{config.path}:{arena.line}: arena {arena.index}: its objects need {geoms:,} "
+                                 f"MuJoCo geoms; the limit is {MAX_GEOMS:,} (MuJoCo runs out of memory beyond it)")
+        _check_overlaps(config, arena)
+        for j, item in enumerate(arena.items):
+            for k, p in enumerate(item.positions):
+                outside = [f"{axis}={v:g}" for axis, v in (("x", p.x), ("z", p.z))
+                           if v != RANDOM and not 0 <= v <= ARENA_SIZE]
+                if p.y != RANDOM and p.y < 0:
+                    outside.append(f"y={p.y:g} (under the floor)")
+                if outside:
+                    warnings.warn(f"{config.path}:{item.line}: arena {arena.index}, item {j} ({item.source_name or item.name}), "
+                                  f"position {k}: outside the {ARENA_SIZE:g}x{ARENA_SIZE:g} arena: "
+                                  f"{', '.join(outside)}", stacklevel=3)
+
+
+def _check_overlaps(config: ArenaConfig, arena: Arena) -> None:
+    """Refuse an arena whose objects placed as written overlap so much that their contacts could
+    need more than OVERLAP_MEMORY_LIMIT of MuJoCo memory. Only those objects can overlap (a drawn
+    position is drawn again while it overlaps); a size left to chance counts at its largest."""
+    fixed = []
+    for i, item in enumerate(arena.items):
+        spec = CATALOGUE.get(item.name)
+        if spec is None:
+            continue  # --lenient skips it
+        for k in range(item.copies):
+            position = item.positions[k].as_tuple() if k < len(item.positions) else (RANDOM,) * 3
+            rotation = item.rotations[k] if k < len(item.rotations) else RANDOM
+            if RANDOM in position or rotation == RANDOM:
+                continue
+            given = item.sizes[k].as_tuple() if k < len(item.sizes) else (RANDOM,) * 3
+            size = spec.fixed_size or spec.clamp_size(tuple(hi if v == RANDOM else v
+                                                            for v, hi in zip(given, spec.size_max)))
+            if spec.is_goal:
+                size = (size[0],) * 3
+            fixed.append(Placed(item.name, position, rotation, size, (0.0, 0.0, 0.0), i, k))
+    pairs = overlapping_geom_pairs(fixed)
+    need = overlap_memory(pairs.sum())
+    if need > OVERLAP_MEMORY_LIMIT:
+        item = arena.items[fixed[int(np.argmax(pairs))].item_index]
+        raise ArenaFileError(
+            f"{config.path}:{arena.line}: arena {arena.index}: objects placed as written overlap: {int(pairs.sum()):,} "
+            f"pairs of geoms inside one another (most of them with the {item.source_name or item.name} of line "
+            f"{item.line}), "
+            f"whose contacts could need {need / 2**30:.1f} GiB of MuJoCo memory; the limit is "
+            f"{OVERLAP_MEMORY_LIMIT / 2**30:g} GiB: move them apart, or leave their positions to chance (-1)")
 
 
 def load_arena_config(path: str | Path, *, lenient: bool = False) -> ArenaConfig:

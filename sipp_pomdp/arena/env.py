@@ -34,7 +34,8 @@ from gymnasium import spaces
 
 from sipp_pomdp.arena.config import ArenaConfig, load_arena_config
 from sipp_pomdp.arena.files import resolve_arena
-from sipp_pomdp.arena.layout import ARENA_SIZE, layout_arena
+from sipp_pomdp.arena.geometry import ARENA_SIZE
+from sipp_pomdp.arena.layout import layout_arena
 from sipp_pomdp.arena.renderer import ArenaRenderer
 from sipp_pomdp.arena.world import AGENT_RADIUS, MAX_RENDER_SIZE, World, build_world, initial_yaw
 

@@ -16,7 +16,8 @@ import numpy as np
 
 from sipp_pomdp.arena.builders import bounce_velocity, goal_diameter, mujoco_pos
 from sipp_pomdp.arena.catalogue import CATALOGUE
-from sipp_pomdp.arena.layout import ARENA_SIZE, Placed, overlap_memory, overlapping_geom_pairs
+from sipp_pomdp.arena.geometry import ARENA_SIZE, overlap_memory, overlapping_geom_pairs
+from sipp_pomdp.arena.objects import Placed
 from sipp_pomdp.arena import look
 
 TIMESTEP = 0.005  # physics seconds per mj_step
