@@ -168,3 +168,29 @@ def test_every_subpackage_ships_in_the_wheel():
     folders = {"sipp_pomdp." + ".".join(p.parent.relative_to(PACKAGE).parts)
                for p in PACKAGE.rglob("__init__.py") if p.parent != PACKAGE}
     assert folders <= listed, f"not in pyproject's packages: {sorted(folders - listed)}"
+
+
+def _duplicate_code(folder: Path) -> str:
+    """pylint's duplicate-code report (R0801) on ``folder`` at six lines, imports, docstrings,
+    comments and signatures ignored: the project's bar for a repeated block."""
+    import subprocess
+    import sys
+
+    args = [sys.executable, "-m", "pylint", "--disable=all", "--enable=duplicate-code", "--min-similarity-lines=6",
+            "--ignore-imports=yes", "--ignore-docstrings=yes", "--ignore-comments=yes", "--ignore-signatures=yes",
+            "--score=no", str(folder)]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert done.returncode in (0, 8), done.stderr[-2000:]  # 8: refactor messages only
+    return done.stdout
+
+
+def test_no_block_of_six_lines_repeats_in_the_package():
+    report = _duplicate_code(PACKAGE)
+    assert "R0801" not in report, report[-4000:]
+
+
+def test_the_duplicate_check_finds_a_repeated_block(tmp_path):
+    body = "".join(f"    total = total * {n} + x{n}\n" for n in range(6))
+    for name in ("a", "b"):
+        (tmp_path / f"{name}.py").write_text(f"def {name}(total, x0, x1, x2, x3, x4, x5):\n{body}    return total\n")
+    assert "R0801" in _duplicate_code(tmp_path)
