@@ -1,6 +1,6 @@
 """Milliseconds per 84x84 eye frame, 256x256 overhead frame and env step, per task.
 
-The quick look at where an arena step's time goes (the README's fast-path table):
+The quick look at where an arena step's time goes (the fast-path table in docs/performance.md):
 200 eye frames and 20 overhead frames of each task's reset state, then 300 random
 steps. For ratios against a baseline in the same run use `sipp-pomdp bench env`.
 

@@ -8,7 +8,7 @@ AVX512-BF16 (one Adam step of the arena CNN 2.2x faster, DESIGN.md), or a CUDA
 device that runs bf16 natively (``torch.cuda.is_bf16_supported``: compute
 capability 8.0 and up, or ROCm); fp32 elsewhere: on an AVX2-only CPU torch has
 no oneDNN bf16 convolution and falls back to a slow one (one Adam step 9x
-slower than fp32 on a 2-core AMD EPYC, README "Performance"), and a pre-Ampere
+slower than fp32 on a 2-core AMD EPYC, docs/performance.md), and a pre-Ampere
 GPU only emulates bf16.
 """
 

@@ -27,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--backend", choices=("local", "ray"), default="local",
                         help="local: a pool of processes on this machine (default); ray: a Ray cluster")
     parser.add_argument("--address", help="Ray cluster address (a cluster belongs on a private network only: "
-                        "see the README) (default: RAY_ADDRESS, else a Ray of the sweep's own on this machine, "
+                        "see docs/sweeps.md) (default: RAY_ADDRESS, else a Ray of the sweep's own on this machine, "
                         "listening on 127.0.0.1 only)")
     parser.add_argument("--cores-per-run", type=int, default=1, metavar="N",
                         help="CPU cores per run (default 1): local runs are pinned to their own N cores, with torch "
