@@ -7,6 +7,11 @@ for Atari (4 channels). They stay uint8 until they reach the network's
 device, where ``forward`` turns them into floats in [0, 1]. On CPU the
 convolutions run in ``channels_last`` layout, which the arena stacks give for
 free: (B, 4, H, W, 3) -> (B, H, W, 12) is already pixel-major.
+
+Two measured choices of ``sipp-pomdp bench learner`` (docs/learner_speed.md):
+a large minibatch's float input is written into a buffer kept between calls
+(``REUSE_INPUT_BYTES``), and conv1 can run as a space-to-depth convolution
+(``SPACE_TO_DEPTH``, off: no robust gain measured on an AVX2 CPU).
 """
 
 from __future__ import annotations
@@ -28,12 +33,58 @@ def layer_init(layer: nn.Module, std: float = math.sqrt(2), bias: float = 0.0) -
     return layer
 
 
-def nature_cnn(in_channels: int, features: int, activation: type[nn.Module] = nn.ReLU) -> list[nn.Module]:
+#: conv1 as a space-to-depth convolution by default (``SpaceToDepthConv``); off: on the 2-vCPU
+#: AVX2 EPYC it gave no robust gain (bench learner --levers s2d, docs/learner_speed.md)
+SPACE_TO_DEPTH = False
+#: float inputs at least this large are written into a buffer kept between calls (ActorCritic):
+#: glibc maps an allocation over 32 MB afresh each time, and the page faults of a fresh 50 MB
+#: input (a 147-sample minibatch of 12x84x84 fp32) cost more than conv1's forward
+REUSE_INPUT_BYTES = 32 << 20
+
+
+def space_to_depth(x: torch.Tensor, block: int) -> torch.Tensor:
+    """(B, C, H, W) -> (B, block*block*C, H/block, W/block), channel (dy*block + dx)*C + c
+    holding pixel (block*i + dy, block*j + dx) of channel c; channels_last out, one copy."""
+    b, c, h, w = x.shape
+    y = x.permute(0, 2, 3, 1).reshape(b, h // block, block, w // block, block, c)
+    return y.permute(0, 1, 3, 2, 4, 5).reshape(b, h // block, w // block, block * block * c).permute(0, 3, 1, 2)
+
+
+class SpaceToDepthConv(nn.Conv2d):
+    """conv1 (8x8, stride 4) as the same function on 4x4 blocks: a 2x2 stride-1 convolution
+    of the space-to-depth input (192 channels at 21x21 for 12x84x84), whose weights are the
+    8x8 kernel rearranged in ``forward``, so state_dict keys and shapes stay nn.Conv2d's."""
+
+    def __init__(self, in_channels: int, out_channels: int, kernel_size: int = 8, stride: int = 4):
+        super().__init__(in_channels, out_channels, kernel_size, stride=stride)
+        if kernel_size != 2 * stride:
+            raise ValueError(f"space-to-depth needs a kernel of twice the stride, got {kernel_size} and {stride}")
+
+    def blocked_weight(self) -> torch.Tensor:
+        """(O, C, 8, 8) -> (O, 16C, 2, 2), input channel (dy*4 + dx)*C + c at tap (by, bx)
+        holding kernel tap (4*by + dy, 4*bx + dx) of channel c."""
+        o, c, k, _ = self.weight.shape
+        s = self.stride[0]
+        w = self.weight.reshape(o, c, k // s, s, k // s, s).permute(0, 3, 5, 1, 2, 4)
+        return w.reshape(o, s * s * c, k // s, k // s).contiguous(memory_format=torch.channels_last)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h, w = x.shape[-2:]
+        s = self.stride[0]
+        if h % s or w % s:  # 84 = 21 x 4; any other size takes the plain convolution
+            return super().forward(x)
+        return nn.functional.conv2d(space_to_depth(x, s), self.blocked_weight(), self.bias)
+
+
+def nature_cnn(in_channels: int, features: int, activation: type[nn.Module] = nn.ReLU,
+               space_to_depth: bool = False) -> list[nn.Module]:
     """The Nature CNN's layers (Mnih et al. 2015): three ``activation``-ed convolutions of
     84x84 inputs, then one linear layer to ``features``. The actor-critic's trunk and both
-    of RND's networks; a list, so each extends it and its state_dict keys stay ``0.`` to ``7.``."""
+    of RND's networks; a list, so each extends it and its state_dict keys stay ``0.`` to ``7.``.
+    ``space_to_depth``: conv1 is a ``SpaceToDepthConv`` (the same function and parameters)."""
+    conv1 = SpaceToDepthConv if space_to_depth else nn.Conv2d
     return [
-        layer_init(nn.Conv2d(in_channels, 32, 8, stride=4)), activation(),
+        layer_init(conv1(in_channels, 32, 8, stride=4)), activation(),
         layer_init(nn.Conv2d(32, 64, 4, stride=2)), activation(),
         layer_init(nn.Conv2d(64, 64, 3, stride=1)), activation(),
         nn.Flatten(),
@@ -58,14 +109,18 @@ class ActorCritic(nn.Module):
     extrinsic value and (``intrinsic_value=True``) an intrinsic value for RND."""
 
     def __init__(self, obs_shape: tuple[int, ...], num_actions: int, intrinsic_value: bool = False,
-                 channels_last: bool = True, precision: str = "fp32", memory: str = "none"):
+                 channels_last: bool = True, precision: str = "fp32", memory: str = "none",
+                 space_to_depth: bool | None = None):
         super().__init__()
         self.precision = precision  # fp32 | bf16: the trunk's autocast (sipp_pomdp.agent.precision)
         self.obs_shape = tuple(int(d) for d in obs_shape)
         self.num_actions = int(num_actions)
         self.rgb = len(self.obs_shape) == 4
         self.channels_last = channels_last
-        self.trunk = nn.Sequential(*nature_cnn(input_channels(self.obs_shape), 512), nn.ReLU())
+        s2d = SPACE_TO_DEPTH if space_to_depth is None else space_to_depth
+        self.trunk = nn.Sequential(*nature_cnn(input_channels(self.obs_shape), 512, space_to_depth=s2d), nn.ReLU())
+        self.reuse_input = True  # large float inputs into one kept buffer (REUSE_INPUT_BYTES)
+        self._input_buffer: torch.Tensor | None = None
         self.policy = layer_init(nn.Linear(512, self.num_actions), std=0.01)
         self.value = layer_init(nn.Linear(512, 1), std=1.0)
         self.value_int = layer_init(nn.Linear(512, 1), std=1.0) if intrinsic_value else None
@@ -100,7 +155,22 @@ class ActorCritic(nn.Module):
             raise ValueError(f"expected arranged observations of shape (B, {self.input_shape}), got {tuple(obs.shape)}")
         x = obs if arranged else self.arrange(obs)
         dtype = torch.bfloat16 if self.precision == "bf16" else torch.float32
-        return x.to(dtype).mul_(1.0 / 255.0)
+        return self._as_float(x, dtype).mul_(1.0 / 255.0)
+
+    def _as_float(self, x: torch.Tensor, dtype: torch.dtype) -> torch.Tensor:
+        """``x.to(dtype)``, written into the kept buffer where it is large (REUSE_INPUT_BYTES) and
+        autograd records (the update's minibatches). The buffer is reused only after the previous
+        graph's backward; a backward through an overwritten input would raise (autograd's version
+        counter), not compute a wrong gradient."""
+        dense = x.is_contiguous() or x.is_contiguous(memory_format=torch.channels_last)
+        size = x.numel() * dtype.itemsize
+        if (not self.reuse_input or not dense or size < REUSE_INPUT_BYTES or not torch.is_grad_enabled()
+                or torch.is_inference_mode_enabled()):
+            return x.to(dtype)
+        buf = self._input_buffer
+        if buf is None or buf.numel() < x.numel() or buf.dtype != dtype or buf.device != x.device:
+            buf = self._input_buffer = torch.empty(x.numel(), dtype=dtype, device=x.device)
+        return buf.as_strided(x.shape, x.stride()).copy_(x)
 
     @property
     def input_shape(self) -> tuple[int, int, int]:

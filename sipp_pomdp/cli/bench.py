@@ -44,6 +44,19 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
 
+def _learner_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--preset", default="ppo", help="agent preset whose sizes to use (default ppo)")
+    parser.add_argument("--num-envs", type=int, default=None, help="envs (default: the preset's)")
+    parser.add_argument("--repeats", type=int, default=7, help="timed repeats per row, round-robin (median; default 7)")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads (default: the cores this process may use)")
+    parser.add_argument("--device", default="cpu", help="torch device, e.g. cuda (default cpu)")
+    parser.add_argument("--precision", choices=("auto", "fp32", "bf16"), default="auto",
+                        help="the trunks' train.precision (default auto, as train)")
+    parser.add_argument("--levers", nargs="*", default=[],
+                        help="actor-critic variants beside the baseline: s2d no-reuse contiguous threads compile")
+    parser.add_argument("--json", metavar="FILE", help="also write the results here")
+
+
 def _atari_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--game", default="Gravitar", help="ALE game (default: Gravitar)")
     parser.add_argument("--agent", default="atari_rnd", help="agent preset to train (default: atari_rnd)")
@@ -94,6 +107,13 @@ def _run_train(args: argparse.Namespace) -> int:
                      args.env_workers, args.device, args.precision, args.variants, args.json)
 
 
+def _run_learner(args: argparse.Namespace) -> int:
+    from sipp_pomdp.bench import learner  # here, not at the top: it imports torch, which --help should not wait for
+
+    return learner.run(args.preset, args.num_envs, args.repeats, args.threads, args.device, args.precision,
+                       args.levers, args.json)
+
+
 def _run_atari(args: argparse.Namespace) -> int:
     from sipp_pomdp.bench import atari  # here, not at the top: it imports torch, which --help should not wait for
 
@@ -110,6 +130,8 @@ def _run_peers(args: argparse.Namespace) -> int:
 BENCHMARKS = {
     "env": (_env_arguments, _run_env, "arena env steps/s beside the raw MuJoCo limit; vector envs"),
     "train": (_train_arguments, _run_train, "PPO training steps/s beside Stable-Baselines3; REPLAY and SIL overhead"),
+    "learner": (_learner_arguments, _run_learner,
+                "the learner's networks: FLOPs per live step, achieved GFLOPS beside the CPU's peak; levers"),
     "atari": (_atari_arguments, _run_atari, "RND training steps/s on Gravitar beside the raw vector env"),
     "peers": (_peers_arguments, _run_peers, "steps/s beside Memory Maze and Miniworld"),
 }
