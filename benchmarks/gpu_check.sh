@@ -6,7 +6,8 @@
 #   bash benchmarks/gpu_check.sh --smoke OUT    # the same steps at a toy size, on any machine (CI runs it)
 #
 # Everything goes under OUT: machine.txt (CPU, GPU, driver, GL renderer, torch), bench_env.{txt,csv}
-# (env steps/s, one process per core), bench_train.{txt,json} (training steps/s on the GPU beside SB3),
+# (env steps/s, one process per core), bench_learner.{txt,json} (each network's GFLOPS beside the
+# device's matmul peak), bench_train.{txt,json} (training steps/s on the GPU beside SB3),
 # learning_goal/ (PPO vs SIPP-REPLAY on goal, as many seeds as the cores hold, stopped at a time limit
 # and resumable with the same command). Rendering uses EGL: on NVIDIA through its EGL vendor library,
 # elsewhere Mesa's llvmpipe; machine.txt says which drew the frames.
@@ -44,17 +45,21 @@ PY
 
 if [ $SMOKE = 1 ]; then
   ENV_ARGS=(--tasks goal --steps 50 --rounds 1 --processes "$CORES" --seconds 1 --vector 2 --vector-steps 20)
+  LEARNER_ARGS=(--num-envs 2 --repeats 1)
   TRAIN_ARGS=(--num-envs 2 --n-steps 32 --iterations 1 --variants ours ours-fp32)
   LEARN_ARGS=(--steps 256 --seeds 0 --num-envs 2 --parallel 1 --time-limit 120 --set ppo.n_steps=64 --set ppo.epochs=1)
 else
   ENV_ARGS=(--steps 1000 --rounds 2 --processes "$CORES" --seconds 10 --vector 2 8 16 --vector-steps 300)
-  TRAIN_ARGS=(--iterations 3 --variants ours ours-fp32 sb3)
+  LEARNER_ARGS=(--repeats 7)
+  TRAIN_ARGS=(--iterations 3 --variants ours ours-fp32 ours+gru sb3)
   # as many seeds as the cores hold at 2 cores a run, both agents, for about 4 minutes
   SEEDS=$(( CORES / 4 > 0 ? CORES / 4 : 1 ))
   LEARN_ARGS=(--steps 300000 --seeds $(seq 0 $((SEEDS - 1))) --parallel $(( SEEDS * 2 )) --time-limit 240)
 fi
 
 "$PY" -m sipp_pomdp bench env "${ENV_ARGS[@]}" --csv "$OUT/bench_env.csv" | tee "$OUT/bench_env.txt"
+"$PY" -m sipp_pomdp bench learner --device "$DEVICE" "${LEARNER_ARGS[@]}" --json "$OUT/bench_learner.json" \
+  | tee "$OUT/bench_learner.txt"
 "$PY" -m sipp_pomdp bench train --device "$DEVICE" "${TRAIN_ARGS[@]}" --json "$OUT/bench_train.json" \
   | tee "$OUT/bench_train.txt"
 "$PY" benchmarks/learning_goal.py --out "$OUT/learning_goal" --device "$DEVICE" "${LEARN_ARGS[@]}" \

@@ -19,6 +19,8 @@ def test_gpu_check_smoke_runs_every_step_and_writes_its_results(tmp_path):
     machine = (out / "machine.txt").read_text()
     assert "GL: egl, renderer" in machine and "torch:" in machine
     assert "goal" in (out / "bench_env.csv").read_text()
+    learner = json.loads((out / "bench_learner.json").read_text())
+    assert learner["results"]["actor-critic"]["update_gflops"] > 0 and learner["peak_gflops"]["fp32"] > 0
     train = json.loads((out / "bench_train.json").read_text())
     assert train["results"]["ours"]["agent_steps_per_s"] > 0 and train["precision"] in ("fp32", "bf16")
     runs = sorted(p.name for p in (out / "learning_goal").iterdir() if p.is_dir() and p.name.startswith("goal-"))

@@ -147,6 +147,15 @@ class ActorCritic(nn.Module):
             x = x.permute(0, 2, 3, 1, 4).reshape(b, h, w, f * c).permute(0, 3, 1, 2)
         return x.contiguous(memory_format=torch.channels_last if self.channels_last else torch.contiguous_format)
 
+    @staticmethod
+    def take(obs: torch.Tensor, idx: torch.Tensor) -> torch.Tensor:
+        """``obs[idx]`` of ``arrange``'s output (idx 1-D), copied a whole sample at a time: on a
+        channels_last uint8 batch ``obs[idx]`` copies element by element (29 ms for a 147-sample
+        minibatch of 12x84x84 against 2 ms on the AVX2 EPYC, bench learner --levers index)."""
+        if obs.is_contiguous(memory_format=torch.channels_last) and not obs.is_contiguous():
+            return obs.permute(0, 2, 3, 1).index_select(0, idx).permute(0, 3, 1, 2)
+        return obs.index_select(0, idx)
+
     def preprocess(self, obs, arranged: bool = False) -> torch.Tensor:
         """uint8 stacks (or ``arrange``'s output) -> the trunk's input in [0, 1]: float32, or
         bfloat16 under bf16, converted straight from uint8 (the values autocast would give

@@ -478,8 +478,8 @@ class PPO:
     def _minibatch_forward(self, obs: torch.Tensor, batch: dict, idx: torch.Tensor):
         """The network's outputs for a minibatch's samples (flattened t-major for sequences)."""
         if self.core is None:
-            return self.model(obs[idx], arranged=True)
-        return self.model.sequence(obs[idx.flatten()], batch["hidden"][idx], batch["starts"][idx])
+            return self.model(self.model.take(obs, idx), arranged=True)
+        return self.model.sequence(self.model.take(obs, idx.flatten()), batch["hidden"][idx], batch["starts"][idx])
 
     # ------------------------------------------------------------------ checkpoints
 

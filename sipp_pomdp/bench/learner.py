@@ -18,9 +18,11 @@ beside the practical peak measured in the same run on the same torch threads: a 
 matmul, and bf16 where the CPU has AMX/AVX512-BF16 (or CUDA has it). ``--levers`` adds
 variants of the actor-critic, measured round-robin with its baseline (read the ratios):
 ``s2d`` (conv1 as a space-to-depth convolution), ``no-reuse`` (a fresh float input per
-minibatch), ``contiguous`` (NCHW instead of channels_last), ``threads`` (1 and 2 torch
-threads), ``compile`` (torch.compile of the trunk, inductor; its compile time reported).
-Times are medians of ``--repeats``.
+minibatch), ``index`` (the minibatch gathered by ``obs[idx]``, not ActorCritic.take),
+``contiguous`` (NCHW instead of channels_last), ``threads`` (1 and 2 torch threads), ``compile`` (torch.compile of the trunk, inductor; its compile time reported).
+Times are medians of ``--repeats``. ``--malloc keep`` keeps glibc's freed heap instead of
+trimming it (sipp_pomdp.agent.heap; PPO does not, yet): a setting of the whole process, so it
+is compared with ``--malloc default`` across runs, alternated (docs/learner_speed.md).
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ import torch
 from torch import nn
 
 from sipp_pomdp.agent.config import AgentConfig
+from sipp_pomdp.agent.heap import keep_freed_memory
 from sipp_pomdp.agent.memory import RecurrentCore
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.ppo import auto_threads
@@ -48,7 +51,10 @@ from sipp_pomdp.run.config import resolve_config
 
 OBS_SHAPE = (4, 84, 84, 3)  # the arenas' frame stacks
 NUM_ACTIONS = 9             # the arenas' Discrete(9)
-LEVERS = ("s2d", "no-reuse", "contiguous", "threads", "compile")
+LEVERS = ("s2d", "no-reuse", "index", "contiguous", "threads", "compile")
+#: each agent's networks among the rows: its learner's limit is 1 / the sum of their seconds per live step
+AGENTS = {"ppo": ("actor-critic",), "rnd": ("actor-critic", "rnd target", "rnd predictor"),
+          "ppo_gru": ("actor-critic", "core gru")}
 
 
 # --------------------------------------------------------------------------- FLOPs
@@ -151,7 +157,7 @@ def adam(params) -> torch.optim.Optimizer:
 
 def trunk_work(name: str, device: torch.device, precision: str, num_envs: int, minibatch: int, epochs: int,
                space_to_depth: bool = False, reuse_input: bool = True, channels_last: bool | None = None,
-               compile_trunk: bool = False, threads: int | None = None) -> Work:
+               compile_trunk: bool = False, threads: int | None = None, take: bool = True) -> Work:
     """The actor-critic (trunk and heads) as PPO uses it: collection on frame stacks, the update
     on minibatches gathered from an arranged rollout."""
     model = ActorCritic(OBS_SHAPE, NUM_ACTIONS, precision=precision, space_to_depth=space_to_depth,
@@ -172,7 +178,7 @@ def trunk_work(name: str, device: torch.device, precision: str, num_envs: int, m
 
     def update():
         idx = torch.randperm(rollout.shape[0], device=device)[:minibatch]
-        logits, value, _ = model(rollout[idx], arranged=True)
+        logits, value, _ = model(model.take(rollout, idx) if take else rollout[idx], arranged=True)
         loss = torch.logsumexp(logits, dim=1).mean() + value.square().mean()
         adam_step(loss, params, optimizer)
 
@@ -282,6 +288,8 @@ def lever_works(levers: list[str], device, precision, num_envs, minibatch, epoch
             works.append(build("ac conv1 s2d", space_to_depth=True))
         elif lever == "no-reuse":
             works.append(build("ac fresh input", reuse_input=False))
+        elif lever == "index":
+            works.append(build("ac obs[idx]", take=False))
         elif lever == "contiguous":
             works.append(build("ac NCHW", channels_last=False))
         elif lever == "threads":
@@ -295,7 +303,8 @@ def lever_works(levers: list[str], device, precision, num_envs, minibatch, epoch
 
 
 def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, threads: int = 0, device: str = "cpu",
-        precision: str = "auto", levers: list[str] | tuple[str, ...] = (), json_path: str | None = None) -> int:
+        precision: str = "auto", levers: list[str] | tuple[str, ...] = (), json_path: str | None = None,
+        malloc: str = "default") -> int:
     """The learner benchmark; results also to the JSON file ``json_path``."""
     for lever in levers:
         if lever not in LEVERS:
@@ -305,6 +314,7 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
         print(f"bench learner: error: --device {device}: CUDA is not available here", file=sys.stderr)
         return 2
     dev = torch.device(device)
+    kept = malloc == "keep" and keep_freed_memory()
     threads = threads or auto_threads()
     torch.set_num_threads(threads)
     precision, why = resolve(precision, device)
@@ -324,7 +334,8 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
           f"{ppo.epochs} epochs x {ppo.minibatches} minibatches of {minibatch}; {precision} ({why}); torch "
           f"{torch.__version__}, {threads} thread(s), CPU {torch.backends.cpu.get_cpu_capability()} "
           f"(bf16 flags: {', '.join(cpu_bf16_flags()) or 'none'}); load average {os.getloadavg()[0]:.1f} on "
-          f"{os.cpu_count()} cores; medians of {repeats}", flush=True)
+          f"{os.cpu_count()} cores; medians of {repeats}; glibc heap {'kept' if kept else 'trimmed (default)'}",
+          flush=True)
 
     peak = {"fp32": matmul_peak(torch.float32, dev, repeats)}
     if (cuda_bf16(dev) if dev.type == "cuda" else bool(cpu_bf16_flags())):
@@ -338,12 +349,15 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
     peak["fp32_after"] = matmul_peak(torch.float32, dev, repeats)  # drift over the run, as seen by the peak
     torch.set_num_threads(threads)
     results = {work.name: summary(work, num_envs) for work in works}
+    agents = {agent: 1 / sum(1 / results[n]["live_steps_per_s"] for n in names) for agent, names in AGENTS.items()}
     print_table(results, peak, precision, num_envs)
+    print("  the learner's limit per agent (its networks together, envs free): "
+          + ", ".join(f"{agent} {steps:.0f}" for agent, steps in agents.items()) + " live steps/s")
     if json_path:
         atomic_write(Path(json_path), json.dumps({
             "device": device, "preset": preset, "precision": precision, "threads": threads, "num_envs": num_envs,
-            "minibatch": minibatch, "epochs": ppo.epochs, "repeats": repeats, "peak_gflops": peak,
-            "results": results}, indent=2) + "\n")
+            "minibatch": minibatch, "epochs": ppo.epochs, "repeats": repeats, "heap_kept": kept, "peak_gflops": peak,
+            "results": results, "agents_live_steps_per_s": agents}, indent=2) + "\n")
     return 0
 
 

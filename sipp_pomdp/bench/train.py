@@ -16,6 +16,9 @@ one warm-up round: drift hits them alike; read the ratios.
   update, 10 SIL minibatch updates of 512 stored steps (their frame stacks
   rebuilt from single frames), about 1.25x the samples PPO's 4 epochs pass
   through the network, so expect about half of ``ours``'s speed.
+- ``ours+gru``: the recurrent core (the ``ppo_gru`` preset: a GRU on the CNN's features,
+  updated on whole env sequences); ``ppo_d``: PPO+D (the ``ppo_d`` preset: REPLAY with the
+  GRU, 6 minibatches, at ``--n-steps`` instead of its 1000). Not in the default list.
 - ``sb3``: Stable-Baselines3 PPO ``CnnPolicy`` (DummyVecEnv + VecFrameStack(4)),
   SB3's default; ``sb3-subproc``: the same on SubprocVecEnv (one process per env).
 
@@ -58,6 +61,8 @@ OUR_VARIANTS = {
     "ours+buffer": ("sipp_replay", ["replay.prob=0.0", "replay.threshold=-1"]),
     "ours+replay": ("sipp_replay", ["replay.prob=0.3", "replay.threshold=-1"]),
     "ours+sil": ("sil_ppo", ["sil.reward_threshold=-1"]),
+    "ours+gru": ("ppo_gru", []),
+    "ppo_d": ("ppo_d", ["replay.threshold=-1"]),  # at bench's n_steps, not its 1000
 }
 
 

@@ -40,7 +40,7 @@ def _train_arguments(parser: argparse.ArgumentParser) -> None:
                         help="our learner's train.precision (default auto, as train); SB3 runs fp32")
     parser.add_argument("--variants", nargs="*",
                         default=["ours", "ours-fp32", "ours+buffer", "ours+replay", "ours+sil", "sb3", "sb3-subproc"],
-                        help="which to run (default all)")
+                        help="which to run (default all of these; also ours+gru, ppo_d)")
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
 
@@ -54,6 +54,8 @@ def _learner_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the trunks' train.precision (default auto, as train)")
     parser.add_argument("--levers", nargs="*", default=[],
                         help="actor-critic variants beside the baseline: s2d no-reuse contiguous threads compile")
+    parser.add_argument("--malloc", choices=("default", "keep"), default="default",
+                        help="glibc's heap trimming as is (default, as train), or keep freed memory (a lever)")
     parser.add_argument("--json", metavar="FILE", help="also write the results here")
 
 
@@ -111,7 +113,7 @@ def _run_learner(args: argparse.Namespace) -> int:
     from sipp_pomdp.bench import learner  # here, not at the top: it imports torch, which --help should not wait for
 
     return learner.run(args.preset, args.num_envs, args.repeats, args.threads, args.device, args.precision,
-                       args.levers, args.json)
+                       args.levers, args.json, args.malloc)
 
 
 def _run_atari(args: argparse.Namespace) -> int:
