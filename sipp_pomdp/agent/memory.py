@@ -46,6 +46,9 @@ class RecurrentCore(nn.Module):
         self.kind = kind
         self.features = features
         self.cell = nn.GRUCell(features, features) if kind == "gru" else nn.LSTMCell(features, features)
+        # the update's sequences project every step's input in one matmul before the loop, not one
+        # per step and cell (bench learner --levers cell; docs/learner_speed.md)
+        self.hoist = True
         for name, param in self.cell.named_parameters():  # CleanRL ppo_atari_lstm.py: orthogonal 1.0, bias 0
             if "bias" in name:
                 nn.init.constant_(param, 0.0)
@@ -70,15 +73,35 @@ class RecurrentCore(nn.Module):
     def sequence(self, x: torch.Tensor, stored: torch.Tensor, starts: torch.Tensor) -> torch.Tensor:
         """Features (L, B, F) of B sequences of L steps -> outputs (L, B, F). ``stored`` (L, B, H)
         are the hidden states the collection started each step from; at step 0 and wherever
-        ``starts`` (L, B) is set, the stored state is taken instead of the carried one."""
+        ``starts`` (L, B) is set, the stored state is taken instead of the carried one. ``hoist``:
+        the input's share of every step's gates is one matmul over the whole sequence."""
+        inputs = nn.functional.linear(x, self.cell.weight_ih, self.cell.bias_ih) if self.hoist else x
         hidden = stored[0]
         outputs = []
         for t in range(x.shape[0]):
             if t > 0:
                 hidden = torch.where(starts[t, :, None], stored[t], hidden)
-            out, hidden = self.step(x[t], hidden)
+            out, hidden = self._projected_step(inputs[t], hidden) if self.hoist else self.step(x[t], hidden)
             outputs.append(out)
         return torch.stack(outputs)
+
+    def _projected_step(self, gi: torch.Tensor, hidden: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """``step`` given the input's share of the gates, ``gi`` = x W_ih^T + b_ih (torch's GRUCell
+        and LSTMCell equations)."""
+        f = self.features
+        h = hidden[:, :f]
+        gh = nn.functional.linear(h, self.cell.weight_hh, self.cell.bias_hh)
+        if self.kind == "gru":
+            i_r, i_z, i_n = gi.chunk(3, dim=1)
+            h_r, h_z, h_n = gh.chunk(3, dim=1)
+            r, z = torch.sigmoid(i_r + h_r), torch.sigmoid(i_z + h_z)
+            n = torch.tanh(i_n + r * h_n)
+            h = n + z * (h - n)
+            return h, h
+        i, g_f, g, o = (gi + gh).chunk(4, dim=1)
+        c = torch.sigmoid(g_f) * hidden[:, f:] + torch.sigmoid(i) * torch.tanh(g)
+        h = torch.sigmoid(o) * torch.tanh(c)
+        return h, torch.cat([h, c], dim=1)
 
 
 def sequence_minibatches(n_steps: int, num_envs: int, minibatches: int,

@@ -51,7 +51,7 @@ from sipp_pomdp.run.config import resolve_config
 
 OBS_SHAPE = (4, 84, 84, 3)  # the arenas' frame stacks
 NUM_ACTIONS = 9             # the arenas' Discrete(9)
-LEVERS = ("s2d", "no-reuse", "index", "contiguous", "threads", "compile")
+LEVERS = ("s2d", "no-reuse", "index", "contiguous", "threads", "compile", "cell")
 #: each agent's networks among the rows: its learner's limit is 1 / the sum of their seconds per live step
 AGENTS = {"ppo": ("actor-critic",), "rnd": ("actor-critic", "rnd target", "rnd predictor"),
           "ppo_gru": ("actor-critic", "core gru")}
@@ -230,13 +230,14 @@ def rnd_work(device: torch.device, precision: str, num_envs: int, minibatch: int
 
 
 def core_work(device: torch.device, num_envs: int, n_steps: int, minibatches: int, epochs: int,
-              kind: str = "gru") -> Work:
+              kind: str = "gru", hoist: bool = True, name: str | None = None) -> Work:
     """The recurrent core on the trunk's 512 features: one step of ``num_envs`` in collection,
     the update's sequences (L steps of m slots, as sequence_minibatches cuts them) with the
     features needing gradients (the trunk trains through the core)."""
     from sipp_pomdp.agent.memory import sequence_minibatches
 
     core = RecurrentCore(kind).to(device)
+    core.hoist = hoist
     length, m = sequence_minibatches(n_steps, num_envs, minibatches)[0].shape
     hidden = core.zeros(num_envs, device)
     features = torch.randn(num_envs, core.features, device=device)
@@ -255,7 +256,7 @@ def core_work(device: torch.device, num_envs: int, n_steps: int, minibatches: in
         adam_step(core.sequence(x, stored, starts).square().mean(), params, optimizer)
 
     forward, backward = flops(layer_macs(core.cell, features[:1], hidden[:1]), first_needs_input_grad=True)
-    return Work(f"core {kind}", collect, update, forward, backward, epochs, length * m)
+    return Work(name or f"core {kind}", collect, update, forward, backward, epochs, length * m)
 
 
 # --------------------------------------------------------------------------- the run
@@ -329,6 +330,8 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
     works += rnd_work(dev, precision, num_envs, minibatch, ppo.epochs, rnd_cfg)
     works.append(core_work(dev, num_envs, ppo.n_steps, ppo.minibatches, ppo.epochs))
     works += lever_works(list(levers), dev, precision, num_envs, minibatch, ppo.epochs, threads)
+    if "cell" in levers:
+        works.append(core_work(dev, num_envs, ppo.n_steps, ppo.minibatches, ppo.epochs, hoist=False, name="gru per-step cell"))
     name = torch.cuda.get_device_name(dev) if dev.type == "cuda" else "CPU"
     print(f"bench learner: device {device} ({name}), preset {preset}: {num_envs} envs x {ppo.n_steps} steps, "
           f"{ppo.epochs} epochs x {ppo.minibatches} minibatches of {minibatch}; {precision} ({why}); torch "
@@ -370,7 +373,8 @@ def with_threads(work: Work, threads: int, fn: Callable[[], object]) -> None:
 def print_table(results: dict[str, dict], peak: dict[str, float], precision: str, num_envs: int) -> None:
     peak_text = ", ".join(f"{k} {v:.1f}" for k, v in peak.items())
     print(f"  peak (2048x2048 matmul, GFLOPS): {peak_text}")
-    base = peak["bf16" if precision == "bf16" and "bf16" in peak else "fp32"]
+    # the better of the two fp32 peaks (before and after the rows): the machine's own limit as it ran
+    base = peak["bf16"] if precision == "bf16" and "bf16" in peak else max(peak["fp32"], peak["fp32_after"])
     print(f"  {'network':18s} {'MFLOP/live step':>15s} {'collect ms':>10s} {'GFLOPS':>7s} {'update ms':>9s} "
           f"{'GFLOPS':>7s} {'% peak':>6s} {'live steps/s':>12s}")
     for name, r in results.items():
@@ -386,3 +390,6 @@ def print_table(results: dict[str, dict], peak: dict[str, float], precision: str
             if name.startswith("ac "):
                 print(f"  lever {name[3:]:14s}: collect {ac['collect_ms'] / r['collect_ms']:.2f}x, "
                       f"update {ac['update_ms'] / r['update_ms']:.2f}x the baseline's speed")
+    if "core gru" in results and "gru per-step cell" in results:
+        print(f"  lever gru hoisted input projection: update {results['gru per-step cell']['update_ms'] / results['core gru']['update_ms']:.2f}x "
+              f"the per-step cell's speed")
