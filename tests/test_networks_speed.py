@@ -1,7 +1,7 @@
 """The learner's speed levers keep the function (issue 24, docs/learner_speed.md): conv1 as a
 space-to-depth convolution gives nn.Conv2d's outputs and gradients and loads its checkpoints,
 the reused float input buffer gives the same update as fresh tensors, and ActorCritic.take
-gathers what indexing does."""
+gathers what indexing does; the recurrent core's hoisted input projection gives the cell's steps."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import pytest
 import torch
 
 from sipp_pomdp.agent import networks
+from sipp_pomdp.agent.memory import RecurrentCore
 from sipp_pomdp.agent.networks import ActorCritic, SpaceToDepthConv
 from sipp_pomdp.bench.learner import flops, layer_macs
 
@@ -111,3 +112,23 @@ def test_flop_count_of_the_nature_cnn_is_the_analytic_one():
     assert macs["trunk.7"] == 3136 * 512
     forward, backward = flops(list(macs.items()), first_needs_input_grad=False)
     assert backward == 2 * forward - 2 * macs["trunk.0"]
+
+
+@pytest.mark.parametrize("kind", ["gru", "lstm"])
+def test_the_cores_hoisted_input_projection_gives_the_per_step_cells_outputs_and_gradients(kind):
+    # measured: at most 1.2e-6 of the largest magnitude apart (AVX2 EPYC); 100x margin
+    torch.manual_seed(3)
+    core = RecurrentCore(kind)
+    x = torch.randn(16, 3, 512, requires_grad=True)
+    stored = 0.3 * torch.randn(16, 3, core.hidden_size)
+    starts = torch.rand(16, 3) < 0.2
+    results = {}
+    for hoist in (False, True):
+        core.hoist = hoist
+        core.zero_grad(set_to_none=True)
+        x.grad = None
+        out = core.sequence(x, stored, starts)
+        (out * torch.linspace(-1, 1, out.numel()).reshape(out.shape)).sum().backward()
+        results[hoist] = [out.detach(), x.grad.clone()] + [p.grad.clone() for p in core.parameters()]
+    for a, b in zip(results[True], results[False]):
+        assert _rel(a, b) < 1e-4

@@ -205,7 +205,7 @@ def run(task="goal", num_envs=8, n_steps=128, iterations=3, max_steps=100, threa
     if "ours" in results and "ours-fp32" in results:
         print(f"ours ({precision}) / ours-fp32: "
               f"{results['ours']['agent_steps_per_s'] / results['ours-fp32']['agent_steps_per_s']:.2f}x")
-    for variant in ("ours+buffer", "ours+replay"):
+    for variant in ("ours+buffer", "ours+replay", "ours+gru", "ppo_d"):
         if "ours" in results and variant in results:
             extra = results[variant]["seconds_per_iteration"] / results["ours"]["seconds_per_iteration"] - 1
             print(f"{variant} wall time per iteration vs ours: {100 * extra:+.1f}%")
