@@ -5,6 +5,8 @@ gathers what indexing does; the recurrent core's hoisted input projection gives 
 
 from __future__ import annotations
 
+import json
+
 import pytest
 import torch
 
@@ -132,3 +134,18 @@ def test_the_cores_hoisted_input_projection_gives_the_per_step_cells_outputs_and
         results[hoist] = [out.detach(), x.grad.clone()] + [p.grad.clone() for p in core.parameters()]
     for a, b in zip(results[True], results[False]):
         assert _rel(a, b) < 1e-4
+
+
+def test_bench_learner_runs_every_row_and_lever_at_a_toy_size(tmp_path):
+    from sipp_pomdp.bench import learner
+
+    out = tmp_path / "learner.json"
+    assert learner.run(num_envs=2, repeats=1, threads=1, precision="fp32", json_path=str(out),
+                       levers=["s2d", "no-reuse", "index", "contiguous", "cell"]) == 0
+    results = json.loads(out.read_text())
+    assert set(results["results"]) == {"actor-critic", "rnd target", "rnd predictor", "core gru", "ac conv1 s2d",
+                                       "ac fresh input", "ac obs[idx]", "ac NCHW", "gru per-step cell"}
+    assert all(r["update_gflops"] > 0 and r["live_steps_per_s"] > 0 for r in results["results"].values())
+    # forward 31,803,392 FLOPs, backward 43,945,984 (conv1 without its input gradient): f + 4 (f + b)
+    assert results["results"]["actor-critic"]["flops_per_live_step"] == 334_800_896
+    assert learner.run(levers=["nope"]) == 2

@@ -8,10 +8,11 @@ device, where ``forward`` turns them into floats in [0, 1]. On CPU the
 convolutions run in ``channels_last`` layout, which the arena stacks give for
 free: (B, 4, H, W, 3) -> (B, H, W, 12) is already pixel-major.
 
-Two measured choices of ``sipp-pomdp bench learner`` (docs/learner_speed.md):
-a large minibatch's float input is written into a buffer kept between calls
-(``REUSE_INPUT_BYTES``), and conv1 can run as a space-to-depth convolution
-(``SPACE_TO_DEPTH``, off: no robust gain measured on an AVX2 CPU).
+Measured with ``sipp-pomdp bench learner`` (docs/learner_speed.md): the update
+gathers its minibatches a whole sample per copy (``ActorCritic.take``) and
+writes a large minibatch's float input into a buffer kept between calls
+(``REUSE_INPUT_BYTES``); conv1 can run as a space-to-depth convolution
+(``SPACE_TO_DEPTH``, off: slower on an AVX2 CPU).
 """
 
 from __future__ import annotations
@@ -33,8 +34,8 @@ def layer_init(layer: nn.Module, std: float = math.sqrt(2), bias: float = 0.0) -
     return layer
 
 
-#: conv1 as a space-to-depth convolution by default (``SpaceToDepthConv``); off: on the 2-vCPU
-#: AVX2 EPYC it gave no robust gain (bench learner --levers s2d, docs/learner_speed.md)
+#: True: conv1 is a ``SpaceToDepthConv`` (the same function and parameters). False: on the 2-vCPU
+#: AVX2 EPYC its update was 0.6-0.8x the plain layer's (bench learner --levers s2d)
 SPACE_TO_DEPTH = False
 #: float inputs at least this large are written into a buffer kept between calls (ActorCritic):
 #: glibc maps an allocation over 32 MB afresh each time, and the page faults of a fresh 50 MB

@@ -19,7 +19,9 @@ matmul, and bf16 where the CPU has AMX/AVX512-BF16 (or CUDA has it). ``--levers`
 variants of the actor-critic, measured round-robin with its baseline (read the ratios):
 ``s2d`` (conv1 as a space-to-depth convolution), ``no-reuse`` (a fresh float input per
 minibatch), ``index`` (the minibatch gathered by ``obs[idx]``, not ActorCritic.take),
-``contiguous`` (NCHW instead of channels_last), ``threads`` (1 and 2 torch threads), ``compile`` (torch.compile of the trunk, inductor; its compile time reported).
+``contiguous`` (NCHW instead of channels_last), ``threads`` (1 and 2 torch threads), ``compile``
+(torch.compile of the trunk, inductor; its compile time reported); and ``cell``, a variant of the
+recurrent core whose sequences step the cell, the input projection not hoisted out of the loop.
 Times are medians of ``--repeats``. ``--malloc keep`` keeps glibc's freed heap instead of
 trimming it (sipp_pomdp.agent.heap; PPO does not, yet): a setting of the whole process, so it
 is compared with ``--malloc default`` across runs, alternated (docs/learner_speed.md).
@@ -33,7 +35,7 @@ import os
 import statistics
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -45,7 +47,7 @@ from sipp_pomdp.agent.heap import keep_freed_memory
 from sipp_pomdp.agent.memory import RecurrentCore
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.ppo import auto_threads
-from sipp_pomdp.agent.precision import autocast, cpu_bf16_flags, cuda_bf16, resolve
+from sipp_pomdp.agent.precision import cpu_bf16_flags, cuda_bf16, resolve
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import resolve_config
 
@@ -164,7 +166,7 @@ def trunk_work(name: str, device: torch.device, precision: str, num_envs: int, m
                         channels_last=device.type == "cpu" if channels_last is None else channels_last).to(device)
     model.reuse_input = reuse_input
     stacks = torch.randint(0, 256, (num_envs,) + OBS_SHAPE, dtype=torch.uint8)
-    rollout = model.arrange(torch.randint(0, 256, (minibatch * 4,) + OBS_SHAPE, dtype=torch.uint8))
+    rollout = model.arrange(torch.randint(0, 256, (minibatch * 2,) + OBS_SHAPE, dtype=torch.uint8))
     macs = layer_macs(model, model.arrange(stacks[:1]), True)
     forward, backward = flops(macs, first_needs_input_grad=False)
     params = list(model.parameters())
@@ -309,7 +311,8 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
     """The learner benchmark; results also to the JSON file ``json_path``."""
     for lever in levers:
         if lever not in LEVERS:
-            print(f"bench learner: error: unknown lever {lever!r}; expected some of {', '.join(LEVERS)}", file=sys.stderr)
+            print(f"bench learner: error: unknown lever {lever!r}; expected some of {', '.join(LEVERS)}",
+                  file=sys.stderr)
             return 2
     if device.startswith("cuda") and not torch.cuda.is_available():
         print(f"bench learner: error: --device {device}: CUDA is not available here", file=sys.stderr)
@@ -331,7 +334,8 @@ def run(preset: str = "ppo", num_envs: int | None = None, repeats: int = 7, thre
     works.append(core_work(dev, num_envs, ppo.n_steps, ppo.minibatches, ppo.epochs))
     works += lever_works(list(levers), dev, precision, num_envs, minibatch, ppo.epochs, threads)
     if "cell" in levers:
-        works.append(core_work(dev, num_envs, ppo.n_steps, ppo.minibatches, ppo.epochs, hoist=False, name="gru per-step cell"))
+        works.append(core_work(dev, num_envs, ppo.n_steps, ppo.minibatches, ppo.epochs, hoist=False,
+                               name="gru per-step cell"))
     name = torch.cuda.get_device_name(dev) if dev.type == "cuda" else "CPU"
     print(f"bench learner: device {device} ({name}), preset {preset}: {num_envs} envs x {ppo.n_steps} steps, "
           f"{ppo.epochs} epochs x {ppo.minibatches} minibatches of {minibatch}; {precision} ({why}); torch "
@@ -391,5 +395,5 @@ def print_table(results: dict[str, dict], peak: dict[str, float], precision: str
                 print(f"  lever {name[3:]:14s}: collect {ac['collect_ms'] / r['collect_ms']:.2f}x, "
                       f"update {ac['update_ms'] / r['update_ms']:.2f}x the baseline's speed")
     if "core gru" in results and "gru per-step cell" in results:
-        print(f"  lever gru hoisted input projection: update {results['gru per-step cell']['update_ms'] / results['core gru']['update_ms']:.2f}x "
-              f"the per-step cell's speed")
+        ratio = results["gru per-step cell"]["update_ms"] / results["core gru"]["update_ms"]
+        print(f"  lever gru hoisted input projection: update {ratio:.2f}x the per-step cell's speed")
