@@ -1,0 +1,16 @@
+env:
+  kind: arena
+  name: goal
+agent:
+  name: sipp_replay
+  replay:
+    enabled: true
+    buffer_size: 10
+    prob: 0.3
+    draw: episode
+    ties: newest
+    threshold: 0.0
+    logp: current
+seed: 1
+total_steps: 12000
+num_envs: 8

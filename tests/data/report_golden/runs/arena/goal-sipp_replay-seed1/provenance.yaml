@@ -1,0 +1,3 @@
+starts:
+- commit: 0123456789abcdef0123456789abcdef01234567
+  dirty: false
