@@ -1,0 +1,136 @@
+"""The report's tables as text: Markdown (final.md) and CSV (final.csv, runs.csv, improvement.csv),
+and the writing of text files."""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from pathlib import Path
+
+from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.report.runs import Run
+from sipp_pomdp.run.report.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, Improvement, Summary, final_value
+
+
+def csv_text(header: list[str], rows: list[list]) -> str:
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(rows)
+    return buf.getvalue()
+
+
+def format_steps(steps: float) -> str:
+    """1234567 -> '1.23M', 20000 -> '20k'."""
+    steps = float(steps)
+    for scale, unit in ((1e9, "B"), (1e6, "M"), (1e3, "k")):
+        if abs(steps) >= scale:
+            return f"{steps / scale:.3g}{unit}"
+    return f"{steps:.0f}"
+
+
+def fmt(x: float | None, digits: int) -> str:
+    if x is None or not math.isfinite(x):
+        return "–"
+    return f"{x:.{digits}f}"
+
+
+def _digits(metric: str) -> int:
+    return 3 if metric == "success_rate" else 1
+
+
+def markdown_table(header: list[str], rows: list[list], notes: list[str]) -> str:
+    """A Markdown table with a line per row, then the notes, one paragraph each."""
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(cell) for cell in row) + " |" for row in rows]
+    for note in notes:
+        lines += ["", note]
+    return "\n".join(lines) + "\n"
+
+
+def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str:
+    rows = []
+    for s in summaries:
+        d = _digits(s.metric)
+        iqm = "–" if s.iqm is None else f"{s.iqm:.{d}f} [{s.iqm_low:.{d}f}, {s.iqm_high:.{d}f}]"
+        rows.append([s.task, s.agent, s.metric, len(s.finals), ", ".join(format_steps(x) for x in s.last_steps),
+                     fmt(s.mean, d), fmt(s.std, d), iqm])
+    return markdown_table(
+        ["task", "agent", "metric", "seeds", "live steps per run", "final mean", "std", "IQM [95% CI]"], rows,
+        [f"Final = episode-weighted mean of the metric over each run's last {final_fraction:.0%} of live steps. "
+         "std = sample standard deviation across seeds (ddof=1). IQM (3+ seeds) = 25%-trimmed mean across seeds, "
+         f"with a {CONFIDENCE:.0%} stratified-bootstrap CI over seeds (rliable, {BOOTSTRAP_RESAMPLES} resamples). "
+         "Live steps count env interactions only (replayed steps excluded)."])
+
+
+def improvements_markdown(found: list[Improvement]) -> str:
+    """One line per task and pair: P(sipp_replay > ppo) = p [low, high]."""
+    if not found:
+        return ""
+    lines = ["", "Probability of improvement:", ""]
+    for imp in found:
+        lines.append(f"- {imp.task}: {imp.label} = {imp.probability:.2f} [{imp.low:.2f}, {imp.high:.2f}] "
+                     f"({imp.agent}: {imp.runs[0]} runs, {imp.baseline}: {imp.runs[1]} runs)")
+    lines += ["", "The chance that a random run of the first agent ends higher than a random run of the second "
+              f"(ties count half), with a {CONFIDENCE:.0%} stratified-bootstrap CI over runs (rliable, "
+              f"{BOOTSTRAP_RESAMPLES} resamples)."]
+    return "\n".join(lines) + "\n"
+
+
+def improvements_csv(found: list[Improvement]) -> str:
+    header = ["task", "agent", "baseline", "label", "agent_runs", "baseline_runs", "probability", "ci_low", "ci_high"]
+    return csv_text(header, [[i.task, i.agent, i.baseline, i.label, i.runs[0], i.runs[1], repr(i.probability),
+                               repr(i.low), repr(i.high)] for i in found])
+
+
+def final_table_csv(summaries: list[Summary], final_fraction: float) -> str:
+    header = [
+        "task", "agent", "env_kind", "metric", "seeds", "mean", "std", "iqm", "iqm_ci_low", "iqm_ci_high",
+        "live_steps_min", "live_steps_max", "live_steps_per_run", "seed_values", "final_fraction",
+    ]
+    rows = []
+    for s in summaries:
+        rows.append([
+            s.task, s.agent, s.env_kind, s.metric, len(s.finals), repr(s.mean), csv_num(s.std),
+            csv_num(s.iqm), csv_num(s.iqm_low), csv_num(s.iqm_high),
+            min(s.last_steps), max(s.last_steps), ";".join(str(x) for x in s.last_steps),
+            ";".join(str(x) for x in s.seeds), final_fraction,
+        ])
+    return csv_text(header, rows)
+
+
+def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: float) -> str:
+    header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir", "commits", "replay"]
+    rows = [
+        [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step, str(r.path),
+         ";".join(r.commits), r.replay]
+        for runs in groups.values()
+        for r in runs
+    ]
+    return csv_text(header, rows)
+
+
+def csv_num(x: float | None) -> str:
+    return "" if x is None or not math.isfinite(x) else repr(float(x))
+
+
+def trained_with_markdown(groups: dict[tuple[str, str], list[Run]]) -> str:
+    """Per group: the commits and REPLAY rules it was trained with, so that a table cannot
+    silently mix the cut-episode REPLAY (draw=segment) with the whole one."""
+    lines = ["", "Trained with:", ""]
+    for (task, agent), runs in groups.items():
+        commits = list(dict.fromkeys(c for r in runs for c in r.commits)) or ["unknown (no provenance.yaml)"]
+        rules = sorted({r.replay for r in runs})
+        mixed = " **(mixed REPLAY rules)**" if len(rules) > 1 else ""
+        lines.append(f"- {task} / {agent}: commit {', '.join(commits)}; replay {'; '.join(rules)}{mixed}")
+    return "\n".join(lines) + "\n"
+
+
+def write_texts(out: Path, outputs: list[tuple[str, str]]) -> list[Path]:
+    """Each (name, text) written atomically to ``out / name`` -> the paths, in order."""
+    written = []
+    for name, text in outputs:
+        atomic_write(out / name, text)
+        written.append(out / name)
+    return written
