@@ -22,10 +22,10 @@ import numpy as np
 import torch
 
 from sipp_pomdp.agent.networks import ActorCritic
-from sipp_pomdp.agent.ppo import auto_threads
-from sipp_pomdp.agent.slots import EnvSlots, ProcessEnvSlots
+from sipp_pomdp.cores import auto_threads
 from sipp_pomdp.run.config import resolve_config
 from sipp_pomdp.run.envs import make_env_fns
+from sipp_pomdp.vector.slots import EnvSlots, ProcessEnvSlots
 
 NUM_ENVS = 8
 

@@ -20,7 +20,7 @@ from pathlib import Path
 import torch
 
 from sipp_pomdp.agent.networks import ActorCritic
-from sipp_pomdp.agent.ppo import auto_threads
+from sipp_pomdp.cores import auto_threads
 
 
 def adam_step(model: ActorCritic, optimizer: torch.optim.Optimizer, batch: torch.Tensor, actions: torch.Tensor) -> None:

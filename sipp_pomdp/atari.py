@@ -26,7 +26,7 @@ the step after a done returns the new episode's first observation with
 reward 0.
 
 ``make_atari_env(game)`` gives one such env (obs (4, 84, 84)) for code that
-steps envs one by one (training does: see sipp_pomdp.agent.slots).
+steps envs one by one (training does: see sipp_pomdp.vector.slots).
 
 ``protocol_record(env)`` is what a run keeps for provenance in
 ``RUN/protocol.yaml``: the protocol's fields, the action set, the backend

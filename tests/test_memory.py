@@ -13,6 +13,7 @@ from sipp_pomdp.agent.memory import RecurrentCore, sequence_minibatches
 from sipp_pomdp.agent.networks import Policy
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.run.config import resolve_config
+from sipp_pomdp.vector.slots import make_slots
 from toy_env import make_stacked
 
 
@@ -22,7 +23,7 @@ def _config(agent="ppo_gru", **sets):
 
 def _ppo(agent="ppo_gru", num_envs=3, seed=0, live_length=7, **sets):
     torch.manual_seed(seed)
-    ppo = PPO([lambda: make_stacked(goal=11, max_steps=live_length)] * num_envs,
+    ppo = PPO(make_slots([lambda: make_stacked(goal=11, max_steps=live_length)] * num_envs),
               _config(agent, **{"ppo.epochs": 1, **sets}), seed=seed)
     ppo.start(list(range(num_envs)))
     return ppo
@@ -175,7 +176,7 @@ def test_a_state_dict_round_trip_at_a_rollout_boundary_gives_the_same_next_rollo
 
     def loaded() -> PPO:
         torch.manual_seed(99)  # another global generator and other initial weights: load_state_dict restores both
-        ppo = PPO([lambda: make_stacked(goal=11, max_steps=5)] * 3,
+        ppo = PPO(make_slots([lambda: make_stacked(goal=11, max_steps=5)] * 3),
                   _config("sipp_replay_gru", **{"ppo.epochs": 1, "ppo.n_steps": 6, "replay.prob": 0.5}), seed=0)
         saved.seek(0)
         ppo.load_state_dict(torch.load(saved, weights_only=True))

@@ -14,7 +14,7 @@ SLOW_STEP = """
 import time
 import gymnasium as gym
 import numpy as np
-from sipp_pomdp.agent.slots import ProcessEnvSlots
+from sipp_pomdp.vector.slots import ProcessEnvSlots
 
 class Slow(gym.Env):
     observation_space = gym.spaces.Box(0, 255, (2,), np.uint8)

@@ -11,6 +11,7 @@ import torch
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.ppo import PPO, compute_gae, ppo_loss
 from sipp_pomdp.run.config import resolve_config
+from sipp_pomdp.vector.slots import make_slots
 from toy_env import Corridor, make_stacked
 
 import gymnasium as gym
@@ -181,7 +182,7 @@ def test_replay_fraction_approaches_epsilon_and_live_steps_exclude_replays():
     torch.manual_seed(0)
     CountingEnv.calls = 0
     cfg = _agent_config(**{"ppo.n_steps": 20, "replay.buffer_size": 2, "replay.prob": 0.3})
-    ppo = PPO([lambda: _counting_fixed_length(2)] * 4, cfg, seed=0)
+    ppo = PPO(make_slots([lambda: _counting_fixed_length(2)] * 4), cfg, seed=0)
     ppo.start([0, 1, 2, 3])
     fractions = []
     for _ in range(12):
@@ -197,7 +198,7 @@ def test_replay_fraction_approaches_epsilon_and_live_steps_exclude_replays():
 def test_replayed_steps_get_value_and_logp_from_the_current_network():
     torch.manual_seed(1)
     cfg = _agent_config(**{"ppo.n_steps": 40, "replay.buffer_size": 3, "replay.prob": 0.5})
-    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=1)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 3), cfg, seed=1)
     ppo.start([0, 1, 2])
     ppo.collect()
     ppo.collect()
@@ -215,7 +216,7 @@ def test_replayed_steps_get_value_and_logp_from_the_current_network():
 def test_replay_logp_zero_gives_replayed_actions_probability_one():
     torch.manual_seed(2)
     cfg = _agent_config(**{"ppo.n_steps": 40, "replay.prob": 0.5, "replay.logp": "zero"})
-    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=2)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 3), cfg, seed=2)
     ppo.start([0, 1, 2])
     ppo.collect()
     ppo.collect()
@@ -252,7 +253,7 @@ def test_ppo_d_logs_approx_kl_and_clip_fraction_over_live_steps_only(logp):
     torch.manual_seed(2)
     cfg = resolve_config("ppo_d", "arena", "goal", 0, sets=[
         "ppo.n_steps=40", "ppo.minibatches=1", "ppo.epochs=1", "replay.prob=0.5", f"replay.logp={logp}"])["agent"]
-    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 3, cfg, seed=2)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 3), cfg, seed=2)
     ppo.start([0, 1, 2])
     ppo.collect()
     ppo.collect()
@@ -269,7 +270,7 @@ def test_replayed_stacks_are_the_stacks_the_live_episode_showed():
     wrapper produced live: the toy frames carry the step count and start cell."""
     torch.manual_seed(3)
     cfg = _agent_config(**{"ppo.n_steps": 60, "replay.prob": 0.6, "replay.buffer_size": 4})
-    ppo = PPO([lambda: make_stacked(goal=3, max_steps=12)] * 2, cfg, seed=3)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=3, max_steps=12)] * 2), cfg, seed=3)
     ppo.start([5, 6])
     live_stacks = set()
     for _ in range(3):
@@ -289,7 +290,7 @@ def test_time_limit_bootstraps_from_the_final_observation():
     torch.manual_seed(4)
     cfg = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.n_steps=8"])["agent"]
     # goal 10 cannot be reached in 3 steps: every episode is cut by the time limit
-    ppo = PPO([lambda: make_stacked(goal=10, max_steps=3)], cfg, seed=4)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=10, max_steps=3)]), cfg, seed=4)
     ppo.start([0])
     ppo.collect()
     s = ppo.storage
@@ -311,7 +312,7 @@ def test_time_limit_bootstraps_from_the_final_observation():
 def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
     torch.manual_seed(5)
     cfg = _agent_config(**{"ppo.n_steps": 16, "ppo.epochs": 1, "rnd.enabled": "true", "rnd.init_steps": 8, "replay.prob": 0.5})
-    ppo = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=5)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), cfg, seed=5)
     ppo.start([0, 1])
     assert ppo.live_steps == 16  # the random warm-up steps are interactions
     assert float(ppo.rnd.obs_count) > 16
@@ -328,7 +329,7 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
     blob = io.BytesIO()
     torch.save(ppo.state_dict(), blob)
     blob.seek(0)
-    other = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=9)
+    other = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), cfg, seed=9)
     other.load_state_dict(torch.load(blob, weights_only=True))
     assert torch.equal(other.rnd.obs_mean, ppo.rnd.obs_mean)
     assert other.reward_normalizer.var == ppo.reward_normalizer.var
@@ -336,7 +337,7 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
 
 
 def test_env_worker_processes_step_like_in_process_slots():
-    from sipp_pomdp.agent.slots import EnvSlots, ProcessEnvSlots
+    from sipp_pomdp.vector.slots import EnvSlots, ProcessEnvSlots
 
     fns = [functools.partial(make_stacked, goal=3, max_steps=7)] * 3
     local, workers = EnvSlots(fns), ProcessEnvSlots(fns, workers=2)
@@ -356,7 +357,7 @@ def test_env_worker_processes_step_like_in_process_slots():
 
 
 def test_the_training_process_steps_a_share_and_the_default_leaves_it_a_core():
-    from sipp_pomdp.agent.slots import ProcessEnvSlots, default_env_workers
+    from sipp_pomdp.vector.slots import ProcessEnvSlots, default_env_workers
 
     # one worker per core besides the training process, which steps a block of envs itself
     assert [default_env_workers(8, cores) for cores in (1, 2, 4, 16)] == [0, 1, 3, 7]
@@ -377,7 +378,7 @@ def test_after_the_rnd_warm_up_every_slot_starts_its_first_episode_from_a_reset(
     cfg = _agent_config(**{"ppo.n_steps": 8, "ppo.epochs": 1, "rnd.enabled": "true", "rnd.init_steps": 8,
                            "replay.buffer_size": 4, "replay.prob": 0.0})
     seeds = [10, 11]
-    ppo = PPO([lambda: make_stacked(fixed_length=6)] * 2, cfg, seed=6)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), cfg, seed=6)
     ppo.start(seeds)
     assert ppo.live_steps == 16  # the warm-up's steps are still interactions
     reset_obs = [make_stacked(fixed_length=6).reset(seed=s)[0] for s in seeds]

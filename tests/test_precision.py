@@ -9,6 +9,7 @@ from sipp_pomdp.agent import precision
 from sipp_pomdp.agent.config import ConfigError
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.run.config import resolve_config, with_precision
+from sipp_pomdp.vector.slots import make_slots
 from toy_env import make_stacked
 
 
@@ -63,7 +64,7 @@ def test_one_update_in_bf16_gives_the_losses_of_fp32():
     2.2 for 9 near-uniform actions), cosine of the weight updates above 0.9 (1 - cosine 8.3e-3)."""
     torch.manual_seed(0)
     cfg = resolve_config("ppo", "arena", "goal", 0, sets=["ppo.n_steps=32", "ppo.epochs=1", "ppo.minibatches=2"])
-    ppo = PPO([lambda: make_stacked(goal=3, max_steps=10)] * 2, cfg["agent"], seed=0)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=3, max_steps=10)] * 2), cfg["agent"], seed=0)
     ppo.start([0, 1])
     ppo.collect()
     ppo.compute_advantages()

@@ -12,6 +12,7 @@ from sipp_pomdp.agent.config import LAST_SEGMENT_COMMIT, AgentConfig, ConfigErro
 from sipp_pomdp.agent.imitation import Episode
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.run.config import resolve_config
+from sipp_pomdp.vector.slots import make_slots
 from toy_env import make_stacked
 
 DATA = Path(__file__).parent / "data"
@@ -42,7 +43,8 @@ def _ppo_with_demos(demos, num_envs, seed, live_length=40, **sets):
     """Live episodes of ``live_length`` failing steps (goal 11 is out of reach: never stored)
     and a buffer seeded with ``demos``."""
     torch.manual_seed(seed)
-    ppo = PPO([lambda: make_stacked(goal=11, max_steps=live_length)] * num_envs, _agent_config(**sets), seed=seed)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=11, max_steps=live_length)] * num_envs), _agent_config(**sets),
+              seed=seed)
     ppo.start(list(range(num_envs)))
     for demo in demos:
         assert ppo.buffer.add(demo)
@@ -146,7 +148,7 @@ def test_a_replay_in_progress_continues_after_a_checkpoint_even_once_evicted():
     assert all(p is not None and p["episode"] is not None for p in state["replay"]["playbacks"])
 
     torch.manual_seed(5)
-    resumed = PPO([lambda: make_stacked(goal=11, max_steps=5)] * 2, _agent_config(**sets), seed=5)
+    resumed = PPO(make_slots([lambda: make_stacked(goal=11, max_steps=5)] * 2), _agent_config(**sets), seed=5)
     resumed.load_state_dict(state)
     resumed.start([7, 8])  # fresh live episodes; the replays go on
     assert resumed.replaying().all()
@@ -212,7 +214,7 @@ def test_the_draw_reproduces_the_rollouts_recorded_before_the_segment_draw():
     expected = np.load(DATA / "replay_episode_draw.npz")
     cfg = _agent_config(**{"ppo.n_steps": 25, "replay.buffer_size": 100, "replay.prob": 0.4})
     torch.manual_seed(11)
-    ppo = PPO([lambda: make_stacked(goal=3, max_steps=9)] * 3, cfg, seed=11)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=3, max_steps=9)] * 3), cfg, seed=11)
     ppo.start([3, 4, 5])
     for r in range(6):
         ppo.collect()
@@ -242,7 +244,7 @@ def test_the_draw_is_episode_the_segment_draw_is_refused_and_old_configs_keep_th
     with_draw = {**before_draw, "draw": "episode"}
     assert AgentConfig.from_dict({**cfg, "replay": before_draw}).replay.ties == "newest"
     assert AgentConfig.from_dict({**cfg, "replay": with_draw}).replay.ties == "shortest"
-    ppo = PPO([lambda: make_stacked(goal=3, max_steps=9)], {**cfg, "replay": with_draw}, seed=0)
+    ppo = PPO(make_slots([lambda: make_stacked(goal=3, max_steps=9)]), {**cfg, "replay": with_draw}, seed=0)
     assert ppo.buffer.ties == "shortest"
 
 

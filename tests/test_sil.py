@@ -16,6 +16,7 @@ from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.agent.sil import SIL, SILBuffer, SILEpisode, discounted_returns, sil_loss
 from sipp_pomdp.run.config import resolve_config
+from sipp_pomdp.vector.slots import make_slots
 from toy_env import make_stacked
 
 
@@ -144,7 +145,7 @@ def test_stored_stacks_are_the_stacks_the_live_episodes_showed():
     """Every stored step rebuilds exactly the observation its live step showed (reset-frame
     padding at the episode's start included), with its action."""
     torch.manual_seed(0)
-    ppo = PPO([lambda: make_stacked(fixed_length=6)] * 2, _agent_config(**{"ppo.n_steps": 12}), seed=0)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), _agent_config(**{"ppo.n_steps": 12}), seed=0)
     ppo.start([0, 1])
     ppo.collect()
     s, buffer = ppo.storage, ppo.sil.buffer
@@ -223,7 +224,7 @@ def test_a_short_ppo_run_with_sil_runs_its_updates_through_ppos_optimiser_and_ro
     torch.manual_seed(2)
     cfg = _agent_config(**{"ppo.n_steps": 16, "ppo.epochs": 1, "ppo.minibatches": 2, "sil.min_steps": 20,
                            "sil.batch_size": 32, "sil.updates": 3})
-    ppo = PPO([lambda: make_stacked(fixed_length=4)] * 2, cfg, seed=2)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 2), cfg, seed=2)
     ppo.start([0, 1])
     ppo.collect()
     ppo.compute_advantages()
@@ -239,7 +240,7 @@ def test_a_short_ppo_run_with_sil_runs_its_updates_through_ppos_optimiser_and_ro
     blob = io.BytesIO()
     torch.save(ppo.state_dict(), blob)
     blob.seek(0)
-    other = PPO([lambda: make_stacked(fixed_length=4)] * 2, cfg, seed=9)
+    other = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 2), cfg, seed=9)
     other.load_state_dict(torch.load(blob, weights_only=True))
     a, b = ppo.sil.buffer, other.sil.buffer
     assert (a.steps, len(a), a.max_priority) == (b.steps, len(b), b.max_priority)
@@ -248,14 +249,14 @@ def test_a_short_ppo_run_with_sil_runs_its_updates_through_ppos_optimiser_and_ro
     # a checkpoint without SIL's buffer (a run from before SIL) loads with it empty
     state = ppo.state_dict()
     del state["sil"]
-    fresh = PPO([lambda: make_stacked(fixed_length=4)] * 2, cfg, seed=9)
+    fresh = PPO(make_slots([lambda: make_stacked(fixed_length=4)] * 2), cfg, seed=9)
     fresh.load_state_dict(state)
     assert fresh.sil.buffer.steps == 0 and fresh.live_steps == ppo.live_steps
 
 
 def test_without_sil_ppo_has_no_sil_part():
     cfg = resolve_config("sipp_replay", "arena", "goal", 0, sets=["ppo.n_steps=8"])["agent"]
-    ppo = PPO([lambda: make_stacked(fixed_length=4)], cfg, seed=0)
+    ppo = PPO(make_slots([lambda: make_stacked(fixed_length=4)]), cfg, seed=0)
     assert ppo.sil is None and ppo.episode_watchers == [ppo.replay]
     assert "sil" not in ppo.state_dict()
     assert dataclasses.asdict(SILConfig())["enabled"] is False

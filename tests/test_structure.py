@@ -75,8 +75,26 @@ def test_arena_imports_nothing_above_it():
 def test_agent_imports_neither_arena_nor_atari():
     """agent/ is the learning half: it knows Gymnasium spaces, not the arena, the Atari env, the env
     factories or the run layer that builds them; below it only the shared bottom modules."""
-    upward = _imports_beyond("agent", ["sipp_pomdp.agent", "sipp_pomdp.files"])
+    upward = _imports_beyond("agent", ["sipp_pomdp.agent", "sipp_pomdp.files", "sipp_pomdp.cores"])
     assert not upward, upward
+
+
+def test_agent_imports_nothing_of_the_env_slots():
+    """The learner is handed its env slots (sipp_pomdp.agent.slots names what it needs of them): no
+    module of agent/ imports sipp_pomdp.vector, the package that starts env processes and steps envs,
+    not even inside a function."""
+    found = {path.name: sorted(m for m in _sipp_imports(path) if _inside(m, "sipp_pomdp.vector"))
+             for path in sorted((PACKAGE / "agent").glob("*.py"))}
+    assert {name: bad for name, bad in found.items() if bad} == {}
+
+
+def test_env_slots_know_no_learner():
+    """vector/ sits beside the envs, below the run layer: it imports neither agent/ nor run/."""
+    files = sorted((PACKAGE / "vector").glob("*.py"))
+    assert {p.name for p in files} >= {"__init__.py", "slots.py", "shared.py"}
+    for path in files:
+        bad = sorted(m for m in _sipp_imports(path) if _inside(m, "sipp_pomdp.agent") or _inside(m, "sipp_pomdp.run"))
+        assert not bad, f"{path.name} imports {bad}"
 
 
 # who may import the run layer: the command line, the run layer itself and the benchmarks (bench train

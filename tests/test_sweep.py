@@ -412,7 +412,7 @@ def test_local_slots_pin_cores_and_share_gpus():
 
 
 def test_torch_threads_follow_omp_num_threads_where_lower(monkeypatch):
-    from sipp_pomdp.agent.ppo import auto_threads
+    from sipp_pomdp.cores import auto_threads
 
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
     cores = auto_threads()

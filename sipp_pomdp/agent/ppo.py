@@ -31,10 +31,7 @@ and ``update`` runs its minibatch updates after PPO's epochs.
 from __future__ import annotations
 
 import dataclasses
-import os
-from typing import Callable
 
-import gymnasium as gym
 import numpy as np
 import torch
 from torch.distributions import Categorical
@@ -45,31 +42,12 @@ from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.agent.replay import Replay
 from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
 from sipp_pomdp.agent.sil import SIL
-from sipp_pomdp.agent.slots import make_slots, usable_cores
+from sipp_pomdp.agent.slots import Slots
 from sipp_pomdp.agent.storage import RolloutStorage
+from sipp_pomdp.cores import auto_threads
 
 
 # --------------------------------------------------------------------------- math
-
-
-def auto_threads() -> int:
-    """Torch threads for the update: the cores this process may run on.
-
-    That is every core unless the process was pinned (``taskset -c 0 ...``,
-    a cluster's cpuset), which is how to run two trainings side by side: a
-    thread more than there are free cores makes every op wait for a
-    descheduled thread (measured here: 2 threads on 2 busy cores ran the
-    update 6x slower than 1). An earlier rule subtracted the load average at
-    start, which ran a lone training single-threaded when another job had
-    just finished. OMP_NUM_THREADS, where set lower, caps it: a scheduler that
-    grants CPUs without pinning them (Ray; `sipp-pomdp sweep --backend ray`
-    sets it to the CPUs a run asked for) says so that way.
-    """
-    cores = usable_cores()
-    asked = os.environ.get("OMP_NUM_THREADS", "").strip()
-    if asked.isdigit() and int(asked) > 0:
-        cores = min(cores, int(asked))
-    return max(1, cores)
 
 
 def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,
@@ -153,12 +131,13 @@ def explained_variance(values: torch.Tensor, returns: torch.Tensor) -> float:
 
 
 class PPO:
-    """The learner and its env slots. ``agent_config`` is a resolved preset's
-    ``agent`` section (keys ``ppo``, ``replay``, ``rnd``, ``sil``), read into the
-    typed sections of sipp_pomdp.agent.config."""
+    """The learner, handed its env slots (sipp_pomdp.agent.slots.Slots; the run layer builds
+    them with sipp_pomdp.vector.slots.make_slots), which it then owns and closes. ``agent_config``
+    is a resolved preset's ``agent`` section (keys ``ppo``, ``replay``, ``rnd``, ``sil``), read
+    into the typed sections of sipp_pomdp.agent.config."""
 
-    def __init__(self, env_fns: list[Callable[[], gym.Env]], agent_config: dict, seed: int,
-                 device: str | torch.device = "cpu", update_threads: int | None = None, env_workers: int = 0,
+    def __init__(self, envs: Slots, agent_config: dict, seed: int,
+                 device: str | torch.device = "cpu", update_threads: int | None = None,
                  precision: str = "fp32"):
         typed = AgentConfig.from_dict(agent_config)
         self.cfg, self.replay_cfg, self.rnd_cfg, self.sil_cfg = typed.ppo, typed.replay, typed.rnd, typed.sil
@@ -168,7 +147,7 @@ class PPO:
         # stage sets it again: PPOs with different settings can share a process.
         self.update_threads = update_threads or auto_threads()
         torch.set_num_threads(self.update_threads)
-        self.envs = make_slots(env_fns, env_workers)  # env_workers > 0: envs step in worker processes too
+        self.envs = envs  # with env workers, some envs step in worker processes
         # The collection's forward gets the cores the env workers do not use: an OpenMP team's
         # idle threads spin for a while after each op, on the cores the workers then need. With
         # one worker on 2 cores, a step of 8 envs took 9.3-10.7 ms after a 2-thread forward and

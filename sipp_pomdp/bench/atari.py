@@ -33,6 +33,7 @@ from sipp_pomdp.atari import make_atari_env, make_atari_vector_env, rom_id
 from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.run.config import resolve_config
 from sipp_pomdp.run.envs import make_env_fns, training_seeds
+from sipp_pomdp.vector.slots import make_slots
 
 
 def measure_vector_env(game: str, num_envs: int, seconds: float, seed: int) -> float:
@@ -79,7 +80,7 @@ def measure_training(game: str, agent: str, num_envs: int, iterations: int, seed
     iteration -> (steps/s, torch threads the update used)."""
     sets = [f"ppo.n_steps={n_steps}"] if n_steps else []
     config = resolve_config(agent, "atari", game, seed, num_envs=num_envs, sets=sets)
-    ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], seed, update_threads=threads,
+    ppo = PPO(make_slots(make_env_fns(config["env"], num_envs)), config["agent"], seed, update_threads=threads,
               precision=precision)
     try:
         ppo.start(training_seeds(seed, num_envs), rnd_warm_up=False)

@@ -31,10 +31,10 @@ import mujoco
 import numpy as np
 
 from sipp_pomdp.arena.env import DECISION_PERIOD, FRAME_SKIP, MOVES, TURNS, ArenaEnv
-from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.arena.gl import backend_in_use, renderer_in_use
 from sipp_pomdp.bench.results import write_rows
 from sipp_pomdp.envs import TASKS, make_env, make_vector_env, resolve_arena
+from sipp_pomdp.vector.slots import default_env_workers
 
 
 def env_rate(env, actions) -> float:

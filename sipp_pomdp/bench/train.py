@@ -45,13 +45,14 @@ from pathlib import Path
 
 import torch
 
-from sipp_pomdp.agent.ppo import PPO, auto_threads
+from sipp_pomdp.agent.ppo import PPO
 from sipp_pomdp.agent.precision import cpu_bf16_flags, resolve
-from sipp_pomdp.agent.slots import default_env_workers
+from sipp_pomdp.cores import auto_threads
 from sipp_pomdp.envs import make_env
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import resolve_config, with_precision
 from sipp_pomdp.run.envs import make_env_fns, training_seeds
+from sipp_pomdp.vector.slots import default_env_workers, make_slots
 
 
 #: our variants: (preset, --set items)
@@ -76,8 +77,8 @@ class Ours:
         config = resolve_config(preset, "arena", task, 0, num_envs=num_envs, sets=sets + [f"train.precision={precision}"])
         config, _ = with_precision(config, device)
         torch.manual_seed(0)
-        self.ppo = PPO(make_env_fns(config["env"], num_envs), config["agent"], 0, device, update_threads=threads,
-                       env_workers=env_workers, precision=config["train"]["precision"])
+        self.ppo = PPO(make_slots(make_env_fns(config["env"], num_envs), env_workers), config["agent"], 0, device,
+                       update_threads=threads, precision=config["train"]["precision"])
         self.ppo.start(training_seeds(0, num_envs))
         self.sil_updates = 0  # SIL minibatch updates in the last iteration
 

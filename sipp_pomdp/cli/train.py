@@ -10,9 +10,9 @@ from pathlib import Path
 import yaml
 
 from sipp_pomdp.agent.config import ConfigError
-from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.run import rundir
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError
+from sipp_pomdp.vector.slots import default_env_workers
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

@@ -34,7 +34,6 @@ from pathlib import Path
 import yaml
 
 from sipp_pomdp.agent.config import ConfigError
-from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.atari import rom_id
 from sipp_pomdp.data import data_dir  # the one lookup of shipped data folders
 from sipp_pomdp.envs import packaged_arenas
@@ -42,6 +41,7 @@ from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import load_preset, override_key, resolve_config
 from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
 from sipp_pomdp.run.rundir import LOCK_FILE, RunDirError, lock_holder, new_budget, read_run_config, same_but_budget
+from sipp_pomdp.vector.slots import default_env_workers
 
 GRID_KEYS = ("tasks", "arenas", "atari", "gym", "agents", "seeds", "budget", "num_envs", "set", "out")
 ENV_KEYS = ("tasks", "arenas", "atari", "gym")

@@ -44,6 +44,7 @@ from sipp_pomdp.run.config import config_diff, override_key, resolve_config, wit
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError, read_run_config
+from sipp_pomdp.vector.slots import make_slots
 
 
 def check_device(device: str) -> None:
@@ -182,8 +183,9 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
 
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
-    ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
-              update_threads=tcfg["torch_threads"] or None, env_workers=env_workers, precision=tcfg["precision"])
+    envs = make_slots(make_env_fns(config["env"], config["num_envs"]), env_workers)  # PPO owns and closes them
+    ppo = PPO(envs, config["agent"], config["seed"], device, update_threads=tcfg["torch_threads"] or None,
+              precision=tcfg["precision"])
     if not resume:  # the envs and network built: only now write the new run directory
         rundir.prepare_new_run_dir(run_dir, config)
     restarts, wall_time = 0, 0.0

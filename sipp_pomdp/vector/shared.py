@@ -4,7 +4,7 @@ Gymnasium's ``AsyncVectorEnv`` gives each copy a process and waits in the main
 process while they step; with steps under a millisecond, the round trips, the
 wake-ups and the idle main process cost more than a second core gives (issue 12:
 an AsyncVectorEnv of 2 stepped 0.6-1.1x as fast as one process on 2 cores).
-``SharedVectorEnv`` uses training's env slots (``sipp_pomdp.agent.slots``):
+``SharedVectorEnv`` uses training's env slots (``sipp_pomdp.vector.slots``):
 this process steps one block of copies while one worker per remaining core
 steps each other block, several copies per message.
 
@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from sipp_pomdp.agent.slots import default_env_workers, make_slots
+from sipp_pomdp.vector.slots import default_env_workers, make_slots
 
 
 class SharedVectorEnv(gymnasium.vector.VectorEnv):
