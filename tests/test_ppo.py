@@ -315,7 +315,7 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
     ppo = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), cfg, seed=5)
     ppo.start([0, 1])
     assert ppo.live_steps == 16  # the random warm-up steps are interactions
-    assert float(ppo.rnd.obs_count) > 16
+    assert float(ppo.exploration.rnd.obs_count) > 16
     for _ in range(2):
         stats = ppo.collect()
         ppo.compute_advantages()
@@ -331,8 +331,8 @@ def test_rnd_option_trains_with_intrinsic_rewards_and_round_trips():
     blob.seek(0)
     other = PPO(make_slots([lambda: make_stacked(fixed_length=6)] * 2), cfg, seed=9)
     other.load_state_dict(torch.load(blob, weights_only=True))
-    assert torch.equal(other.rnd.obs_mean, ppo.rnd.obs_mean)
-    assert other.reward_normalizer.var == ppo.reward_normalizer.var
+    assert torch.equal(other.exploration.rnd.obs_mean, ppo.exploration.rnd.obs_mean)
+    assert other.exploration.reward_normalizer.var == ppo.exploration.reward_normalizer.var
     assert other.live_steps == ppo.live_steps and len(other.buffer) == len(ppo.buffer)
 
 

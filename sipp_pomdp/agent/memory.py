@@ -1,5 +1,11 @@
 """The recurrent core (``ppo.memory: gru | lstm``) behind one seam.
 
+``RecurrentCore`` is the network's cell; ``SlotMemory`` is what PPO calls, from
+named places only: ``PPO.start`` (``start``: every state from zero),
+``PPO.collect`` (``store`` the state each step starts from, ``carry`` the new
+one) and ``PPO.update`` (``minibatches`` of whole env sequences and their
+``forward``), and the checkpoint (``state_dict``).
+
 A recurrent PPO in the manner of CleanRL's ``ppo_atari_lstm.py``: a GRU or
 LSTM cell between the Nature CNN's 512 features and the heads, updated on
 minibatches of whole env sequences, the hidden state carried from step to
@@ -28,6 +34,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -122,3 +129,46 @@ def sequence_minibatches(n_steps: int, num_envs: int, minibatches: int,
         t = firsts[group][None, :] + torch.arange(length)[:, None]  # (L, m)
         out.append(t * num_envs + slots[group][None, :])
     return out
+
+
+class SlotMemory:
+    """The recurrent core's state per env slot, and the sequences the update replays it on."""
+
+    def __init__(self, core: RecurrentCore, num_envs: int, n_steps: int, minibatches: int):
+        self.core, self.num_envs = core, num_envs
+        self.n_steps, self.minibatches_per_epoch = n_steps, minibatches
+        self.hidden = core.zeros(num_envs)  # checkpointed, and zeroed by start: a resumed run's episodes restart
+        self.episode_start = np.ones(num_envs, bool)  # the slot's next step begins an episode
+
+    def start(self) -> None:
+        """Fresh live episodes, a restored replay too: every state from zero. A new tensor, not
+        zero_(): after a collect the state is an inference tensor (collect runs under
+        torch.inference_mode), which refuses in-place updates outside it."""
+        self.hidden = self.core.zeros(self.num_envs)
+        self.episode_start[:] = True
+
+    def store(self, storage, t: int) -> None:
+        """The state step t starts from, and which slots start an episode there, for the update."""
+        storage.hidden[t], storage.starts[t] = self.hidden, torch.from_numpy(self.episode_start)
+
+    def carry(self, new_hidden: torch.Tensor, ends: np.ndarray) -> None:
+        """The state after a step, carried; from zero after an episode's end, live or replayed."""
+        self.hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
+        self.episode_start = ends > 0
+
+    def minibatches(self, device: torch.device) -> list[torch.Tensor]:
+        """One epoch's minibatches of whole env sequences, each (L, m) (``sequence_minibatches``)."""
+        return [i.to(device) for i in sequence_minibatches(self.n_steps, self.num_envs, self.minibatches_per_epoch)]
+
+    @staticmethod
+    def forward(model, obs: torch.Tensor, batch: dict, idx: torch.Tensor):
+        """The network's outputs for a minibatch of sequences, flattened t-major."""
+        return model.sequence(model.take(obs, idx.flatten()), batch["hidden"][idx], batch["starts"][idx])
+
+    def state_dict(self) -> dict:
+        """For a round trip in one process; ``start`` zeroes it (--resume)."""
+        return {"state": self.hidden.clone(), "episode_start": torch.from_numpy(self.episode_start.copy())}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.hidden = state["state"].clone()
+        self.episode_start = state["episode_start"].numpy().copy()

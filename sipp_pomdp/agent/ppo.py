@@ -36,11 +36,12 @@ import numpy as np
 import torch
 from torch.distributions import Categorical
 
+from sipp_pomdp.agent.advantages import compute_gae
 from sipp_pomdp.agent.config import AgentConfig
-from sipp_pomdp.agent.memory import sequence_minibatches
+from sipp_pomdp.agent.exploration import Exploration
+from sipp_pomdp.agent.memory import SlotMemory
 from sipp_pomdp.agent.networks import ActorCritic
-from sipp_pomdp.agent.replay import Replay
-from sipp_pomdp.agent.rnd import RND, RewardNormalizer, last_frame
+from sipp_pomdp.agent.replay import NO_REPLAY, Replay
 from sipp_pomdp.agent.sil import SIL
 from sipp_pomdp.agent.slots import Slots
 from sipp_pomdp.agent.storage import RolloutStorage
@@ -48,26 +49,6 @@ from sipp_pomdp.cores import auto_threads
 
 
 # --------------------------------------------------------------------------- math
-
-
-def compute_gae(rewards: torch.Tensor, values: torch.Tensor, ends: torch.Tensor, next_value: torch.Tensor,
-                gamma: float, lam: float) -> tuple[torch.Tensor, torch.Tensor]:
-    """Generalised advantage estimation over (T, N) tensors.
-
-    ``ends[t]`` = 1 where transition t ended an episode: no bootstrap across
-    it. ``next_value`` (N,) is the value of the observation after step T-1.
-    Pass ``ends`` of zeros for non-episodic (intrinsic) returns.
-    Returns (advantages, returns = advantages + values).
-    """
-    advantages = torch.zeros_like(rewards)
-    last = torch.zeros_like(next_value)
-    for t in reversed(range(rewards.shape[0])):
-        following_value = next_value if t == rewards.shape[0] - 1 else values[t + 1]
-        nonterminal = 1.0 - ends[t]
-        delta = rewards[t] + gamma * following_value * nonterminal - values[t]
-        last = delta + gamma * lam * nonterminal * last
-        advantages[t] = last
-    return advantages, advantages + values
 
 
 def clipped_value_loss(new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor,
@@ -134,7 +115,10 @@ class PPO:
     """The learner, handed its env slots (sipp_pomdp.agent.slots.Slots; the run layer builds
     them with sipp_pomdp.vector.slots.make_slots), which it then owns and closes. ``agent_config``
     is a resolved preset's ``agent`` section (keys ``ppo``, ``replay``, ``rnd``, ``sil``), read
-    into the typed sections of sipp_pomdp.agent.config."""
+    into the typed sections of sipp_pomdp.agent.config.
+
+    Each variant is one part, None when it is off: ``replay`` (replay.py), ``exploration``
+    (RND, exploration.py), ``sil`` (sil.py) and ``memory`` (the recurrent core, memory.py)."""
 
     def __init__(self, envs: Slots, agent_config: dict, seed: int,
                  device: str | torch.device = "cpu", update_threads: int | None = None,
@@ -165,20 +149,15 @@ class PPO:
                                  channels_last=self.device.type == "cpu", precision=precision,
                                  memory=self.cfg.memory).to(self.device)
         self.core = self.model.core  # the recurrent core, or None (sipp_pomdp.agent.memory)
-        params = list(self.model.parameters())
-        self.rnd = self.reward_normalizer = None
-        rnd_frame_shape = None
-        if self.rnd_cfg.enabled:
-            self._last_frame = last_frame
-            rnd_frame_shape = tuple(last_frame(np.zeros((1,) + self.obs_shape, np.uint8)).shape[1:])
-            self.rnd = RND(in_channels=rnd_frame_shape[0], feature_dim=self.rnd_cfg.feature_dim).to(self.device)
-            self.rnd.precision = precision
-            self.reward_normalizer = RewardNormalizer(self.num_envs, self.rnd_cfg.gamma_int)
-            params += list(self.rnd.predictor.parameters())
-        self.params = params
+        self.memory = (SlotMemory(self.core, self.num_envs, self.cfg.n_steps, self.cfg.minibatches)
+                       if self.core is not None else None)
+        self.exploration = (Exploration(self.rnd_cfg, self.obs_shape, self.num_envs, self.device, precision)
+                            if self.rnd_cfg.enabled else None)
+        self.params = list(self.model.parameters()) + (self.exploration.parameters() if self.exploration else [])
         # fused Adam: one kernel over all parameters (measured here: 6 ms a step vs 32 ms unfused on CPU)
-        self.optimizer = torch.optim.Adam(params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
-        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape, rnd_frame_shape,
+        self.optimizer = torch.optim.Adam(self.params, lr=self.cfg.lr, eps=self.cfg.adam_eps, fused=True)
+        self.storage = RolloutStorage(self.cfg.n_steps, self.num_envs, self.obs_shape,
+                                      self.exploration.frame_shape if self.exploration else None,
                                       hidden_size=self.core.hidden_size if self.core is not None else 0)
 
         self.rng = np.random.default_rng(seed)  # replay decisions, RND's random warm-up actions, SIL's draws
@@ -202,16 +181,17 @@ class PPO:
         self.live_obs: np.ndarray | None = None
         self.episode_return = np.zeros(self.num_envs)
         self.episode_length = np.zeros(self.num_envs, dtype=np.int64)
-        self.next_value = self.next_value_int = None
-        # the recurrent core's state per slot, or None (sipp_pomdp.agent.memory); checkpointed, and
-        # zeroed by start, since a resumed run's episodes restart
-        self.hidden = self.core.zeros(self.num_envs) if self.core is not None else None
-        self.episode_start = np.ones(self.num_envs, bool)  # the slot's next step begins an episode
+        self.next_value = None
 
     @property
     def buffer(self):
         """REPLAY's imitation buffer, or None without REPLAY."""
         return self.replay.buffer if self.replay is not None else None
+
+    @property
+    def hidden(self) -> torch.Tensor | None:
+        """The recurrent core's state per slot, or None without a core (memory.py)."""
+        return self.memory.hidden if self.memory is not None else None
 
     # ------------------------------------------------------------------ slots
 
@@ -224,34 +204,16 @@ class PPO:
         from a reset, exactly as without RND.
         """
         self.live_obs = self.envs.reset(seeds)
-        if self.rnd is not None and rnd_warm_up and self.rnd_cfg.init_steps > 0:
-            self._rnd_warm_up(self.rnd_cfg.init_steps)
+        if self.exploration is not None and rnd_warm_up and self.rnd_cfg.init_steps > 0:
+            self.live_steps += self.exploration.warm_up(self.envs, self.live_obs, self.rng)  # interactions
             self.live_obs = self.envs.reset(seeds)
         self.episode_return[:] = 0
         self.episode_length[:] = 0
-        if self.core is not None:  # fresh live episodes, a restored replay too: every state from zero
-            # a new tensor, not zero_(): after a collect the state is an inference tensor
-            # (collect runs under torch.inference_mode), which refuses in-place updates outside it
-            self.hidden = self.core.zeros(self.num_envs)
-        self.episode_start[:] = True
+        if self.memory is not None:  # fresh live episodes, a restored replay too
+            self.memory.start()
         for part in self.episode_watchers:
             for i in range(self.num_envs):
                 part.start(i, self.live_obs[i])
-
-    def _rnd_warm_up(self, steps_per_slot: int) -> None:
-        """Random-action steps (counted as live steps: they are interactions) whose
-        last frames initialise RND's observation mean and std (Burda et al.)."""
-        frames = []
-        for step in range(steps_per_slot):
-            n = self.envs.single_action_space.n
-            results = self.envs.step_many({i: int(self.rng.integers(n)) for i in range(self.num_envs)})
-            for i, result in results.items():
-                self.live_obs[i] = result.obs
-            self.live_steps += self.num_envs
-            frames.append(self._last_frame(self.live_obs))
-            if len(frames) == 128 or step == steps_per_slot - 1:
-                self.rnd.update_obs_stats(torch.from_numpy(np.concatenate(frames)))
-                frames = []
 
     def replaying(self) -> np.ndarray:
         """(N,) bool: which slots play back a stored episode now."""
@@ -274,89 +236,94 @@ class PPO:
         # The envs and the network take turns (step_many waits for every slot before the
         # next forward); the forward uses the cores no env worker needs (__init__).
         torch.set_num_threads(self.collect_threads)
-        s, gamma = self.storage, self.cfg.gamma
-        reward_clip = self.cfg.reward_clip
-        zero_logp = self.replay is not None and self.replay.zero_logp
+        s = self.storage
         finished = []  # live episodes that ended in this rollout
         live_before, replayed_before = self.live_steps, self.replayed_steps
-        replay_logp, replay_match = 0.0, 0  # how well the policy already imitates the replayed actions
         for t in range(s.n_steps):
             replaying = self.replaying()
             s.obs[t] = torch.from_numpy(self.current_obs())
-            if self.hidden is not None:  # the state this step starts from, for the update (memory.py)
-                s.hidden[t], s.starts[t] = self.hidden, torch.from_numpy(self.episode_start)
+            if self.memory is not None:  # the state this step starts from, for the update (memory.py)
+                self.memory.store(s, t)
             logits, value, value_int, new_hidden = self.model.step(s.obs[t], self.hidden)
-            dist = Categorical(logits=logits)
-            actions = dist.sample()
-            if replaying.any():
-                idx = np.flatnonzero(replaying)
-                actions[torch.from_numpy(idx).to(actions.device)] = torch.tensor(
-                    [self.replay.action(i) for i in idx], device=actions.device)
-            logp = dist.log_prob(actions)
-            if replaying.any():
-                mask = torch.from_numpy(replaying).to(logp.device)
-                replay_logp += float(logp[mask].sum())
-                replay_match += int((logits.argmax(dim=1) == actions)[mask].sum())
-            if zero_logp and replaying.any():  # PPO+D: the demonstrator's action had probability 1
-                logp[torch.from_numpy(replaying).to(logp.device)] = 0.0
+            actions, logp = self._act(logits, replaying)
             s.actions[t], s.logprobs[t], s.values[t] = actions.cpu(), logp.cpu(), value.cpu()
             s.replayed[t] = torch.from_numpy(replaying)
-            if value_int is not None:
+            if self.exploration is not None:  # RND's second value stream (exploration.py)
                 s.values_int[t] = value_int.cpu()
 
-            actions_np = s.actions[t].numpy()
-            rewards, ends = np.zeros(self.num_envs, np.float32), np.zeros(self.num_envs, np.float32)
-            truncated_finals: list[tuple[int, np.ndarray]] = []
-            next_obs_for_rnd = [None] * self.num_envs
-            stepped = self.envs.step_many({i: int(actions_np[i]) for i in range(self.num_envs) if not replaying[i]})
-            for i in range(self.num_envs):
-                if replaying[i]:
-                    reward, ended, truncated, final_obs = self.replay.step(i)
-                    self.replayed_steps += 1
-                    next_obs_for_rnd[i] = final_obs if ended else self.replay.observation(i)
-                else:
-                    step = stepped[i]
-                    reward, ended, truncated, final_obs = step.reward, step.ended, step.truncated, step.final_obs
-                    self.live_steps += 1
-                    self.live_obs[i] = step.obs
-                    next_obs_for_rnd[i] = final_obs if ended else step.obs
-                    self.episode_return[i] += reward
-                    self.episode_length[i] += 1
-                    for part in self.episode_watchers:
-                        part.record(i, int(actions_np[i]), reward, final_obs if ended else step.obs)
-                    if ended:
-                        finished.append(self._finish_live_episode(i, step))
-                rewards[i] = reward if reward_clip is None else np.clip(reward, -reward_clip, reward_clip)
-                ends[i] = float(ended)
-                if truncated:
-                    truncated_finals.append((i, final_obs))
-            if truncated_finals:  # cut by the time limit, not terminal: bootstrap from the final obs
-                idx = [i for i, _ in truncated_finals]
-                final_hidden = new_hidden[idx] if new_hidden is not None else None  # the state after step t
-                _, final_values, _, _ = self.model.step(torch.from_numpy(np.stack([o for _, o in truncated_finals])),
-                                                        final_hidden)
-                rewards[idx] += gamma * final_values.cpu().numpy()
-            if new_hidden is not None:  # memory.py: carried, from zero after an episode's end, live or replayed
-                self.hidden = new_hidden.cpu() * torch.from_numpy(1.0 - ends)[:, None]
-                self.episode_start = ends > 0
+            rewards, ends, truncated, next_obs = self._step_slots(s.actions[t].numpy(), replaying, finished)
+            if truncated:  # cut by the time limit, not terminal: bootstrap from the final obs
+                rewards[[i for i, _ in truncated]] += self.cfg.gamma * self._final_values(truncated, new_hidden)
+            if self.memory is not None:  # carried, from zero after an episode's end (memory.py)
+                self.memory.carry(new_hidden, ends)
             s.rewards[t] = torch.from_numpy(rewards)
             s.ends[t] = torch.from_numpy(ends)
-            if self.rnd is not None:
-                s.next_frames[t] = torch.from_numpy(self._last_frame(np.stack(next_obs_for_rnd)))
+            if self.exploration is not None:  # the frames RND rewards (exploration.py)
+                self.exploration.store_next_frames(s, t, next_obs)
 
-        _, self.next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()), self.hidden)
-        self.next_value = self.next_value.cpu()
-        self.next_value_int = next_value_int.cpu() if next_value_int is not None else None
+        _, next_value, next_value_int, _ = self.model.step(torch.from_numpy(self.current_obs()), self.hidden)
+        self.next_value = next_value.cpu()
         stats = {}
-        if self.rnd is not None:
-            stats["intrinsic_reward"] = self._intrinsic_rewards()
+        if self.exploration is not None:  # RND: the rollout's intrinsic rewards (exploration.py)
+            stats["intrinsic_reward"] = self.exploration.rewards(s, next_value_int)
         replayed = self.replayed_steps - replayed_before
-        completed, completed_reward = self.replay.take_completed() if self.replay is not None else (0, 0.0)
         stats.update(live_steps=self.live_steps - live_before, replayed_steps=replayed,
-                     replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished,
-                     replay_logp_sum=replay_logp, replay_match_sum=replay_match,
-                     replays_completed=completed, replay_reward_sum=completed_reward)
+                     replay_fraction=replayed / (s.n_steps * self.num_envs), finished=finished)
+        stats.update(self.replay.take_stats() if self.replay is not None else NO_REPLAY)  # replay.py
         return stats
+
+    def _act(self, logits: torch.Tensor, replaying: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
+        """Each slot's action, sampled, or a replaying slot's stored one (replay.py), and its log-probability."""
+        dist = Categorical(logits=logits)
+        actions = dist.sample()
+        if replaying.any():
+            self.replay.take_stored_actions(actions, replaying)
+        logp = dist.log_prob(actions)
+        if replaying.any():
+            self.replay.score(logits, actions, logp, replaying)
+        return actions, logp
+
+    def _step_slots(self, actions: np.ndarray, replaying: np.ndarray, finished: list):
+        """One step of every slot: a replaying one plays its stored step (replay.py), the others step
+        their live envs -> (rewards, clipped; ends; [(slot, final obs)] of the time-limit cuts; the
+        next observations, final ones where an episode ended)."""
+        reward_clip = self.cfg.reward_clip
+        rewards, ends = np.zeros(self.num_envs, np.float32), np.zeros(self.num_envs, np.float32)
+        truncated_finals: list[tuple[int, np.ndarray]] = []
+        next_obs = [None] * self.num_envs
+        stepped = self.envs.step_many({i: int(actions[i]) for i in range(self.num_envs) if not replaying[i]})
+        for i in range(self.num_envs):
+            if replaying[i]:
+                reward, ended, truncated, final_obs = self.replay.step(i)
+                self.replayed_steps += 1
+                next_obs[i] = final_obs if ended else self.replay.observation(i)
+            else:
+                step = stepped[i]
+                reward, ended, truncated, final_obs = step.reward, step.ended, step.truncated, step.final_obs
+                self._live_step(i, int(actions[i]), step, finished)
+                next_obs[i] = final_obs if ended else step.obs
+            rewards[i] = reward if reward_clip is None else np.clip(reward, -reward_clip, reward_clip)
+            ends[i] = float(ended)
+            if truncated:
+                truncated_finals.append((i, final_obs))
+        return rewards, ends, truncated_finals, next_obs
+
+    def _live_step(self, i: int, action: int, step, finished: list) -> None:
+        """Book-keeping of slot i's live step; the episode watchers (REPLAY's, SIL's recorders) see it."""
+        self.live_steps += 1
+        self.live_obs[i] = step.obs
+        self.episode_return[i] += step.reward
+        self.episode_length[i] += 1
+        for part in self.episode_watchers:
+            part.record(i, action, step.reward, step.final_obs if step.ended else step.obs)
+        if step.ended:
+            finished.append(self._finish_live_episode(i, step))
+
+    def _final_values(self, truncated: list[tuple[int, np.ndarray]], new_hidden: torch.Tensor | None) -> np.ndarray:
+        """The values of the final observations of episodes cut by the time limit (from the state after the step)."""
+        final_hidden = new_hidden[[i for i, _ in truncated]] if new_hidden is not None else None
+        _, final_values, _, _ = self.model.step(torch.from_numpy(np.stack([o for _, o in truncated])), final_hidden)
+        return final_values.cpu().numpy()
 
     def _finish_live_episode(self, i: int, step) -> dict:
         """Book-keeping when slot i's live episode ends; offers it to the buffers (REPLAY's, SIL's)."""
@@ -371,29 +338,14 @@ class PPO:
             part.episode_ended(i, step.terminated, step.obs, self.live_steps)
         return episode
 
-    def _intrinsic_rewards(self) -> float:
-        """RND's rewards for the rollout's next observations (live and replayed alike,
-        from the current predictor), normalised; then update its obs statistics."""
-        s = self.storage
-        frames = s.next_frames.reshape((-1,) + tuple(s.next_frames.shape[2:]))
-        raw = torch.cat([self.rnd.intrinsic_reward(chunk.to(self.device)).cpu() for chunk in frames.split(1024)])
-        raw = raw.reshape(s.n_steps, self.num_envs)
-        s.rewards_int.copy_(torch.from_numpy(self.reward_normalizer.normalize(raw.numpy())))
-        for chunk in frames.split(1024):
-            self.rnd.update_obs_stats(chunk.to(self.device))
-        return float(raw.mean())
-
     # ------------------------------------------------------------------ 2. advantages
 
     def compute_advantages(self) -> None:
         s = self.storage
         adv, s.returns = compute_gae(s.rewards, s.values, s.ends, self.next_value,
                                      self.cfg.gamma, self.cfg.gae_lambda)
-        if self.rnd is not None:  # intrinsic returns ignore episode ends (Burda et al.)
-            adv_int, s.returns_int = compute_gae(s.rewards_int, s.values_int, torch.zeros_like(s.ends),
-                                                 self.next_value_int, self.rnd_cfg.gamma_int,
-                                                 self.cfg.gae_lambda)
-            adv = self.rnd_cfg.ext_coef * adv + self.rnd_cfg.int_coef * adv_int
+        if self.exploration is not None:  # RND: its non-episodic intrinsic advantages mixed in (exploration.py)
+            adv = self.exploration.advantages(s, adv, self.cfg.gae_lambda)
         s.advantages = adv
 
     # ------------------------------------------------------------------ 3. update
@@ -414,24 +366,11 @@ class PPO:
         self.model.train()
         totals: dict[str, float] = {}
         counts: dict[str, int] = {}  # per statistic: a minibatch of replayed steps only has no approx_kl
+        # PPO+D (replay.py): a replayed step's old log-probability is 0, so its ratio says nothing
         live_only = batch["replayed"].logical_not() if self.replay is not None and self.replay.zero_logp else None
         for _ in range(cfg.epochs):
             for idx in self._minibatches(n):
-                logits, new_values, new_values_int = self._minibatch_forward(obs, batch, idx)
-                idx = idx.flatten()  # a recurrent minibatch's (L, m) sequences, t-major
-                dist = Categorical(logits=logits)
-                loss, stats = ppo_loss(
-                    dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
-                    dist.entropy(), new_values, batch["values"][idx], batch["returns"][idx],
-                    clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
-                    ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
-                    new_values_int=new_values_int,
-                    returns_int=batch["returns_int"][idx] if self.rnd is not None else None,
-                    stats_mask=live_only[idx] if live_only is not None else None)
-                if self.rnd is not None:
-                    rnd_loss = self.rnd.predictor_loss(batch["next_frames"][idx], self.rnd_cfg.update_proportion)
-                    loss = loss + rnd_loss
-                    stats["rnd_loss"] = rnd_loss.detach()
+                loss, stats = self._minibatch_loss(obs, batch, idx, live_only)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 stats["grad_norm"] = torch.nn.utils.clip_grad_norm_(self.params, cfg.max_grad_norm)
@@ -441,7 +380,7 @@ class PPO:
                     totals[key] = totals.get(key, 0.0) + float(value)
                     counts[key] = counts.get(key, 0) + 1
         out = {key: value / counts[key] for key, value in totals.items()}
-        if self.sil is not None:  # SIL-PPO: the self-imitation updates follow the epochs (ppo2_sil.py)
+        if self.sil is not None:  # SIL-PPO: the self-imitation updates follow the epochs (sil.py, ppo2_sil.py)
             out.update(self.sil.update(self.model, self.optimizer, self.params))
         self.model.eval()
         self.iteration += 1
@@ -450,15 +389,33 @@ class PPO:
 
     def _minibatches(self, n: int) -> list[torch.Tensor]:
         """One epoch's minibatches: random samples, or with a core whole env sequences (memory.py)."""
-        if self.core is None:
-            return list(torch.randperm(n, device=self.device).tensor_split(self.cfg.minibatches))
-        return [i.to(self.device) for i in sequence_minibatches(self.cfg.n_steps, self.num_envs, self.cfg.minibatches)]
+        if self.memory is not None:
+            return self.memory.minibatches(self.device)
+        return list(torch.randperm(n, device=self.device).tensor_split(self.cfg.minibatches))
 
-    def _minibatch_forward(self, obs: torch.Tensor, batch: dict, idx: torch.Tensor):
-        """The network's outputs for a minibatch's samples (flattened t-major for sequences)."""
-        if self.core is None:
-            return self.model(self.model.take(obs, idx), arranged=True)
-        return self.model.sequence(self.model.take(obs, idx.flatten()), batch["hidden"][idx], batch["starts"][idx])
+    def _minibatch_loss(self, obs: torch.Tensor, batch: dict, idx: torch.Tensor,
+                        live_only: torch.Tensor | None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """One minibatch's PPO loss (with RND, its intrinsic value loss and predictor loss) and statistics."""
+        cfg = self.cfg
+        if self.memory is not None:  # the core replays each sequence from its stored states (memory.py)
+            logits, new_values, new_values_int = self.memory.forward(self.model, obs, batch, idx)
+        else:
+            logits, new_values, new_values_int = self.model(self.model.take(obs, idx), arranged=True)
+        idx = idx.flatten()  # a recurrent minibatch's (L, m) sequences, t-major
+        dist = Categorical(logits=logits)
+        loss, stats = ppo_loss(
+            dist.log_prob(batch["actions"][idx]), batch["logprobs"][idx], batch["advantages"][idx],
+            dist.entropy(), new_values, batch["values"][idx], batch["returns"][idx],
+            clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
+            ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
+            new_values_int=new_values_int,
+            returns_int=batch["returns_int"][idx] if self.exploration is not None else None,
+            stats_mask=live_only[idx] if live_only is not None else None)
+        if self.exploration is not None:  # RND's predictor learns beside the policy (exploration.py)
+            rnd_loss = self.exploration.predictor_loss(batch["next_frames"][idx])
+            loss = loss + rnd_loss
+            stats["rnd_loss"] = rnd_loss.detach()
+        return loss, stats
 
     # ------------------------------------------------------------------ checkpoints
 
@@ -477,14 +434,10 @@ class PPO:
             state["replay"] = self.replay.state_dict()  # the buffer and the replays in progress
         if self.sil is not None:
             state["sil"] = self.sil.state_dict()  # its buffer: up to 1.06 GB at the defaults
-        if self.core is not None:  # for a round trip in one process; PPO.start zeroes it (--resume)
-            state["hidden"] = {"state": self.hidden.clone(),
-                               "episode_start": torch.from_numpy(self.episode_start.copy())}
-        if self.rnd is not None:
-            state["rnd"] = self.rnd.state_dict()
-            normalizer = self.reward_normalizer.state_dict()
-            normalizer["discounted_return"] = torch.from_numpy(normalizer["discounted_return"])
-            state["reward_normalizer"] = normalizer
+        if self.memory is not None:  # for a round trip in one process; PPO.start zeroes it (--resume)
+            state["hidden"] = self.memory.state_dict()
+        if self.exploration is not None:
+            state.update(self.exploration.state_dict())  # "rnd" and "reward_normalizer"
         return state
 
     def load_state_dict(self, state: dict) -> None:
@@ -498,14 +451,10 @@ class PPO:
             self.replay.load_state_dict(state["replay"] if "replay" in state else state["buffer"])
         if self.sil is not None and "sil" in state:  # a checkpoint without SIL's buffer starts it empty
             self.sil.load_state_dict(state["sil"])
-        if self.core is not None and "hidden" in state:
-            self.hidden = state["hidden"]["state"].clone()
-            self.episode_start = state["hidden"]["episode_start"].numpy().copy()
-        if self.rnd is not None:
-            self.rnd.load_state_dict(state["rnd"])
-            normalizer = dict(state["reward_normalizer"])
-            normalizer["discounted_return"] = normalizer["discounted_return"].numpy()
-            self.reward_normalizer.load_state_dict(normalizer)
+        if self.memory is not None and "hidden" in state:
+            self.memory.load_state_dict(state["hidden"])
+        if self.exploration is not None:
+            self.exploration.load_state_dict(state)
 
     def close(self) -> None:
         self.envs.close()

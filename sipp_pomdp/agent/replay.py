@@ -4,7 +4,11 @@
 slots' playbacks, and decides which slots replay. ``PPO.collect`` asks it a
 few questions (is slot i replaying, what does it observe, which action, the
 stored step) and tells it what the live envs did; nothing else of REPLAY is
-in the PPO loop.
+in the PPO loop. Its named places there: ``PPO.start`` (``start``),
+``PPO.collect`` (``replaying``, ``observation``, ``take_stored_actions``,
+``score``, ``step``; ``record`` and ``episode_ended`` for the live steps;
+``take_stats`` at the rollout's end) and ``PPO.update`` (``zero_logp``: PPO+D's
+statistics over live steps only).
 
 The draw, as the paper (Section 4.2, Algorithm 2; epsilon from Section 5.1)
 and PPO+D (Libardi et al. 2021, which it adapts) specify it: every
@@ -32,9 +36,14 @@ resume (sipp_pomdp.agent.config).
 from __future__ import annotations
 
 import numpy as np
+import torch
 
 from sipp_pomdp.agent.imitation import (EpisodeRecorder, ImitationBuffer, Playback, episode_from_state,
                                         episode_state)
+
+
+#: a rollout's REPLAY statistics without REPLAY
+NO_REPLAY = {"replay_logp_sum": 0.0, "replay_match_sum": 0, "replays_completed": 0, "replay_reward_sum": 0.0}
 
 
 class Replay:
@@ -53,7 +62,10 @@ class Replay:
         self.buffer = ImitationBuffer(replay_cfg["buffer_size"], replay_cfg["threshold"], replay_cfg["ties"])
         self.recorders = [EpisodeRecorder() for _ in range(num_envs)]
         self.playback: list[Playback | None] = [None] * num_envs
-        self.completed = 0             # replays played to their last step (since the last take_completed)
+        # since the last take_stats: how well the policy already imitates the replayed actions,
+        self.logp_sum = 0.0            # their summed log-probabilities under the collecting policy
+        self.match_sum = 0             # how many of them it would have chosen greedily
+        self.completed = 0             # replays played to their last step
         self.completed_reward = 0.0    # their raw stored rewards, summed
 
     # ------------------------------------------------------------------ the draw
@@ -98,10 +110,27 @@ class Replay:
                 self.playback[i] = None  # the paused live env (and its recorder) go on
         return reward, ended, truncated, final_obs
 
-    def take_completed(self) -> tuple[int, float]:
-        """(replays completed, their summed raw stored rewards) since the last call; resets both."""
-        out = self.completed, self.completed_reward
-        self.completed, self.completed_reward = 0, 0.0
+    def take_stored_actions(self, actions: torch.Tensor, replaying: np.ndarray) -> None:
+        """Write the replaying slots' stored actions over the sampled ones, in place."""
+        idx = np.flatnonzero(replaying)
+        actions[torch.from_numpy(idx).to(actions.device)] = torch.tensor(
+            [self.action(i) for i in idx], device=actions.device)
+
+    def score(self, logits: torch.Tensor, actions: torch.Tensor, logp: torch.Tensor, replaying: np.ndarray) -> None:
+        """Count how well the collecting policy imitates the replayed actions; with PPO+D's
+        ``logp: zero`` set their log-probability to 0 in place (the demonstrator's action had
+        probability 1)."""
+        mask = torch.from_numpy(replaying).to(logp.device)
+        self.logp_sum += float(logp[mask].sum())
+        self.match_sum += int((logits.argmax(dim=1) == actions)[mask].sum())
+        if self.zero_logp:
+            logp[mask] = 0.0
+
+    def take_stats(self) -> dict:
+        """The rollout's REPLAY statistics since the last call (``NO_REPLAY`` names them); resets them."""
+        out = {"replay_logp_sum": self.logp_sum, "replay_match_sum": self.match_sum,
+               "replays_completed": self.completed, "replay_reward_sum": self.completed_reward}
+        self.logp_sum, self.match_sum, self.completed, self.completed_reward = 0.0, 0, 0, 0.0
         return out
 
     # ------------------------------------------------------------------ a live slot

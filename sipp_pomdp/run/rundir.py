@@ -298,7 +298,7 @@ def start(run_dir: Path, config: dict, resume: bool) -> tuple[dict | None, bool]
 def _model_meta(ppo, config: dict) -> dict:
     """What every checkpoint says besides its tensors: enough to rebuild the network and its run."""
     return {"format": checkpoint.FORMAT, "config": config, "obs_shape": list(ppo.obs_shape),
-            "num_actions": ppo.model.num_actions, "intrinsic_value": ppo.rnd is not None,
+            "num_actions": ppo.model.num_actions, "intrinsic_value": ppo.exploration is not None,
             "live_steps": ppo.live_steps}
 
 

@@ -194,7 +194,7 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
     provenance.record(run_dir, ppo.live_steps, ppo.iteration)
-    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.rnd is not None else [])
+    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.exploration is not None else [])
                + (rundir.SIL_COLUMNS if ppo.sil is not None else []))
     if state is not None or restart_in_place:
         rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.iteration if state is not None else -1)
