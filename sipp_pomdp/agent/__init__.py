@@ -1,10 +1,13 @@
 """The learning half: Nature-CNN PPO with SIPP's REPLAY and RND as options.
 
 Modules: ``networks`` (actor-critic), ``storage`` (rollout batch), ``ppo``
-(the algorithm), ``replay`` (REPLAY: the draw, and the one object PPO asks),
-``imitation`` (REPLAY's buffer, recorder and playback), ``slots``
-(pausable envs), ``rnd``, ``config`` (its hyperparameters, typed), ``checkpoint``.
-This package's top level imports nothing heavy.
+(the algorithm), ``advantages`` (GAE), ``replay`` (REPLAY: the draw, and the
+one object PPO asks), ``imitation`` (REPLAY's buffer, recorder and playback),
+``exploration`` (the RND seam) and ``rnd`` (its networks), ``sil`` (the SIL-PPO
+seam), ``memory`` (the recurrent core and its seam), ``slots`` (the interface of
+the env slots PPO is handed; the slots are sipp_pomdp.vector's), ``config`` (its
+hyperparameters, typed), ``checkpoint``, ``precision``. Nothing here starts a
+process or touches an env. This package's top level imports nothing heavy.
 """
 
 from __future__ import annotations

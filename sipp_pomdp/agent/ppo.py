@@ -17,7 +17,7 @@ REPLAY (SIPP, "Match or Replay"; DESIGN.md) lives in replay.py behind one
 object: at each of a slot's episode boundaries, with probability
 ``replay.prob`` the slot plays one whole stored episode from the imitation
 buffer (across rollouts if it is longer) while its live env stays paused
-(see slots.py); ``collect`` only asks it which slots replay and what they
+(sipp_pomdp.vector.slots); ``collect`` only asks it which slots replay and what they
 observe and do, and tells it what the live envs did. Replayed steps are not
 interactions: they are counted apart from ``live_steps``, the budget and
 every x-axis.
@@ -26,6 +26,13 @@ SIL-PPO (Oh et al. 2018, the authors' PPO variant) lives in sil.py behind
 one object: it watches the live episodes through the same three calls as
 REPLAY (``start``, ``record``, ``episode_ended``), keeps the rewarded ones,
 and ``update`` runs its minibatch updates after PPO's epochs.
+
+RND lives in exploration.py (``Exploration``: its warm-up in ``start``, the
+intrinsic value and next frames in ``collect``, the intrinsic GAE in
+``compute_advantages``, the predictor loss in ``update``), and the recurrent
+core's per-slot state in memory.py (``SlotMemory``: stored and carried in
+``collect``, whole-sequence minibatches in ``update``). Each part is None when
+its option is off, and every call to it sits under ``if part is not None``.
 """
 
 from __future__ import annotations
