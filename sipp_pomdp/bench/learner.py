@@ -46,8 +46,8 @@ from sipp_pomdp.agent.config import AgentConfig
 from sipp_pomdp.agent.heap import keep_freed_memory
 from sipp_pomdp.agent.memory import RecurrentCore
 from sipp_pomdp.agent.networks import ActorCritic
-from sipp_pomdp.agent.ppo import auto_threads
 from sipp_pomdp.agent.precision import cpu_bf16_flags, cuda_bf16, resolve
+from sipp_pomdp.cores import auto_threads
 from sipp_pomdp.files import atomic_write
 from sipp_pomdp.run.config import resolve_config
 
