@@ -44,6 +44,7 @@ from sipp_pomdp.run.config import config_diff, override_key, resolve_config, wit
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError, read_run_config
+from sipp_pomdp.vector.slots import make_slots
 
 
 def check_device(device: str) -> None:
@@ -182,8 +183,9 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
 
     if state is not None and state["live_steps"] >= config["total_steps"] and (run_dir / "final.pt").exists():
         return {}  # finished already: nothing to do
-    ppo = PPO(make_env_fns(config["env"], config["num_envs"]), config["agent"], config["seed"], device,
-              update_threads=tcfg["torch_threads"] or None, env_workers=env_workers, precision=tcfg["precision"])
+    envs = make_slots(make_env_fns(config["env"], config["num_envs"]), env_workers)  # PPO owns and closes them
+    ppo = PPO(envs, config["agent"], config["seed"], device, update_threads=tcfg["torch_threads"] or None,
+              precision=tcfg["precision"])
     if not resume:  # the envs and network built: only now write the new run directory
         rundir.prepare_new_run_dir(run_dir, config)
     restarts, wall_time = 0, 0.0
@@ -192,7 +194,7 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
     provenance.record(run_dir, ppo.live_steps, ppo.iteration)
-    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.rnd is not None else [])
+    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.exploration is not None else [])
                + (rundir.SIL_COLUMNS if ppo.sil is not None else []))
     if state is not None or restart_in_place:
         rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.iteration if state is not None else -1)

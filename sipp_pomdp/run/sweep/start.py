@@ -11,8 +11,8 @@ import subprocess
 import sys
 import time
 
-from sipp_pomdp.agent.slots import default_env_workers
 from sipp_pomdp.run.sweep.grid import Cell
+from sipp_pomdp.vector.slots import default_env_workers
 
 
 def _child_setup(cores: list[int] | None) -> None:
