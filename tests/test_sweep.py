@@ -101,7 +101,8 @@ def test_local_sweep_runs_the_grid_then_skips_it_and_refuses_a_changed_grid(tmp_
 
 def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
     """SIGKILL of the sweep alone (as a lost SSH connection's hang-up does not always reach the
-    trains): every train it started stops within 10 s (PR_SET_PDEATHSIG), and a re-run resumes."""
+    trains): every train it started stops within 30 s (PR_SET_PDEATHSIG's SIGTERM, after its iteration's
+    checkpoint), and a re-run resumes."""
     psutil = pytest.importorskip("psutil")
     grid = _grid(tmp_path)
     out = tmp_path / "out"
@@ -118,7 +119,7 @@ def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
         assert sum("sipp_pomdp train" in " ".join(p.cmdline()) for p in started) == 2  # one a core
         os.kill(proc.pid, signal.SIGKILL)  # the sweep only
         proc.wait()
-        gone, alive = psutil.wait_procs(started, timeout=10)
+        gone, alive = psutil.wait_procs(started, timeout=30)
         assert not alive, [(p.pid, p.name()) for p in alive]
     finally:
         try:

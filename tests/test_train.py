@@ -182,6 +182,42 @@ def test_sigkill_then_resume_with_a_corrupt_latest_falls_back_to_the_previous_ch
     assert str(latest) in result.stderr and "resuming from the previous checkpoint" in result.stderr
 
 
+def test_sigterm_stops_at_the_iteration_end_with_a_checkpoint_that_resume_goes_on_from(tmp_path):
+    """A sweep's or a scheduler's stop loses at most one iteration: SIGTERM mid-run writes latest.pt
+    at the iteration's end (no periodic checkpoint falls due here) and exits 143; resume continues
+    from it with one continuous metrics.csv."""
+    run_dir = tmp_path / "stopped"
+    args = [*TINY, "--agent", "sipp_replay", "--steps", "1280", "--set", "train.checkpoint_every=100000",
+            "--run-dir", str(run_dir)]
+    proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and proc.poll() is None:
+            if (run_dir / "metrics.csv").exists() and len(_rows(run_dir)) >= 2:
+                break
+            time.sleep(0.1)
+        assert proc.poll() is None, proc.stderr.read()
+        os.kill(proc.pid, signal.SIGTERM)
+        _, stderr = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 143, stderr
+    rows = _rows(run_dir)
+    stopped_at = int(rows[-1]["live_steps"])
+    assert 256 <= stopped_at < 1280 and not (run_dir / "final.pt").exists()
+    assert f"stopped at {stopped_at:,} live steps with a checkpoint" in stderr and "--resume" in stderr
+    assert "Traceback" not in stderr
+    latest = torch.load(run_dir / "checkpoints" / "latest.pt", weights_only=True)
+    assert latest["live_steps"] == stopped_at  # the iteration it stopped in, not the start (0)
+    assert not list((run_dir / "checkpoints").glob("step_*.pt"))
+    result = _train("--resume", str(run_dir), "--no-progress")
+    assert result.returncode == 0, result.stderr
+    assert [int(r["live_steps"]) for r in _rows(run_dir)] == list(range(128, 1281, 128))
+    assert torch.load(run_dir / "final.pt", weights_only=True)["live_steps"] == 1280
+
+
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_it_over(tmp_path):
     run_dir = tmp_path / "early"
     config = resolve_config("ppo", "arena", "goal", 0, total_steps=128, num_envs=2,

@@ -36,7 +36,6 @@ import gymnasium  # already loaded: importing sipp_pomdp registers the ids
 import numpy as np
 
 from sipp_pomdp.bench.results import write_rows
-from sipp_pomdp.files import atomic_write
 from sipp_pomdp.registration import TASK_IDS
 
 OURS = tuple(TASK_IDS)

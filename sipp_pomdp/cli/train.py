@@ -45,10 +45,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     # here, not at the top: run.train imports torch, which `sipp-pomdp --help` should not wait for
+    from sipp_pomdp.run.stop import Stopped
     from sipp_pomdp.run.train import check_device, resolve_run, train
 
-    # SIGTERM (a scheduler's stop) unwinds like Ctrl-C: env workers and logs are closed;
-    # the run resumes from its last checkpoint, as after any kill
+    # SIGTERM (a scheduler's stop) before the training loop unwinds like Ctrl-C: env workers and
+    # logs are closed; the loop itself stops at its iteration's end with a checkpoint (run/stop.py)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(128 + signal.SIGTERM))
 
     try:
@@ -63,6 +64,9 @@ def run(args: argparse.Namespace) -> int:
         workers = default_env_workers(config["num_envs"]) if args.env_workers is None else args.env_workers
         train(config, run_dir, device=args.device, resume=resume, progress=not args.no_progress,
               video_every=args.video_every, env_workers=workers)
+    except Stopped as exc:  # asked to stop, and it did, with its checkpoint: not an error
+        print(f"sipp-pomdp train: {exc}", file=sys.stderr)
+        return exc.returncode
     except rundir.RunLocked as exc:  # nothing wrong with the command: the run is busy
         print(f"sipp-pomdp train: error: {exc}", file=sys.stderr)
         return 1

@@ -18,13 +18,16 @@ A run killed at any moment (even SIGKILL) continues with --resume RUN: the
 training state comes back from latest.pt, rows of metrics.csv (and
 TensorBoard events) written after it are dropped and written again, and the
 envs start fresh episodes from new seeds (an env's mid-episode state is not
-saved); a replay in progress continues from its stored step. `--resume RUN --steps N` gives the run a new budget (train longer)
+saved); a replay in progress continues from its stored step. SIGTERM or Ctrl-C stops at the
+end of the current iteration with a checkpoint (exit 143 or 130), so that a stop loses at most
+one iteration; a second Ctrl-C stops at once. `--resume RUN --steps N` gives the run a new budget (train longer)
 unless its learning rate anneals over the old one.
 """
 
 from __future__ import annotations
 
 import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -44,6 +47,7 @@ from sipp_pomdp.run.config import config_diff, override_key, resolve_config, wit
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
 from sipp_pomdp.run.rundir import DEFAULT_AGENT, RunDirError, read_run_config
+from sipp_pomdp.run.stop import Stopped, StopRequest
 from sipp_pomdp.vector.slots import make_slots
 
 
@@ -200,8 +204,12 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
         rundir.truncate_metrics(run_dir / "metrics.csv", columns, ppo.iteration if state is not None else -1)
     ppo.start(training_seeds(config["seed"], config["num_envs"], restarts), rnd_warm_up=state is None)
     log = rundir.MetricsLog(run_dir, columns, purge_after=ppo.live_steps if state is not None else None)
+
+    def save_checkpoint(periodic: bool) -> None:
+        rundir.save_checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic)
+
     if state is None:  # so that a run killed before its first periodic checkpoint can resume
-        rundir.save_checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=False)
+        save_checkpoint(periodic=False)
 
     videos = _training_videos(run_dir, config, video_every, ppo.live_steps) if video_every else None
     total = config["total_steps"]
@@ -212,75 +220,84 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
     interval_start, interval_steps, interval_wall = time.perf_counter(), 0, 0.0
     replay_fractions = []
     replayed = {"steps": 0, "logp": 0.0, "match": 0, "completed": 0, "reward": 0.0}  # this interval's replays
+    stop = StopRequest(f"train: {run_dir.name}")  # SIGTERM or Ctrl-C: checkpoint at this iteration's end
     try:
-        while ppo.live_steps < total:
-            lr = ppo_cfg["lr"] * (max(0.0, 1.0 - ppo.live_steps / total) if ppo_cfg["anneal_lr"] else 1.0)
-            ppo.set_learning_rate(lr)
+        with stop:
+            while ppo.live_steps < total:
+                lr = ppo_cfg["lr"] * (max(0.0, 1.0 - ppo.live_steps / total) if ppo_cfg["anneal_lr"] else 1.0)
+                ppo.set_learning_rate(lr)
 
-            rollout = ppo.collect()           # 1. collect (live and replayed steps)
-            ppo.compute_advantages()          # 2. advantages (GAE)
-            losses = ppo.update()             # 3. PPO update
+                rollout = ppo.collect()           # 1. collect (live and replayed steps)
+                ppo.compute_advantages()          # 2. advantages (GAE)
+                losses = ppo.update()             # 3. PPO update
 
-            finished += rollout["finished"]
-            replay_fractions.append(rollout["replay_fraction"])
-            replayed["steps"] += rollout["replayed_steps"]
-            replayed["logp"] += rollout["replay_logp_sum"]
-            replayed["match"] += rollout["replay_match_sum"]
-            replayed["completed"] += rollout["replays_completed"]
-            replayed["reward"] += rollout["replay_reward_sum"]
-            interval_steps += rollout["live_steps"]
-            bar.update(min(ppo.live_steps, total) - bar.n)
-            if ppo.iteration % tcfg["log_every"] and ppo.live_steps < total:
-                continue
-            now = time.perf_counter()
-            interval_wall = now - interval_start
-            wall_time += interval_wall
-            successes = [e["success"] for e in finished if e["success"] is not None]
-            buffer_returns = ppo.buffer.returns() if ppo.buffer is not None else []
-            row = {
-                "live_steps": ppo.live_steps, "replayed_steps": ppo.replayed_steps, "iteration": ppo.iteration,
-                "episodes": ppo.episodes, "new_episodes": len(finished),
-                "success_rate": float(np.mean(successes)) if successes else None,
-                "episode_return": float(np.mean([e["return"] for e in finished])) if finished else None,
-                "episode_length": float(np.mean([e["length"] for e in finished])) if finished else None,
-                "sps": interval_steps / interval_wall if interval_wall > 0 else None,
-                "replay_fraction": float(np.mean(replay_fractions)),
-                # mean log-probability of the replayed actions under the policy that collected them, and the
-                # share of them it would have chosen greedily: is REPLAY being imitated?
-                "replay_logp": replayed["logp"] / replayed["steps"] if replayed["steps"] else None,
-                "replay_match": replayed["match"] / replayed["steps"] if replayed["steps"] else None,
-                # whole replays: the raw stored rewards of the replays completed in this interval, per replay
-                # (the mean stored return: 1.0 on the binary tasks; a replay cut short would show less)
-                "replays_completed": replayed["completed"],
-                "replay_reward_per_episode": (replayed["reward"] / replayed["completed"]
-                                              if replayed["completed"] else None),
-                "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
-                "buffer_mean_length": ppo.buffer.mean_length() if ppo.buffer is not None else None,
-                "buffer_mean_age": ppo.buffer.mean_age(ppo.live_steps) if ppo.buffer is not None else None,
-                "lr": lr, "wall_time": wall_time, "rss_mb": tree_rss_mb(),
-                **{k: losses[k] for k in columns if k in losses},
-            }
-            if "intrinsic_reward" in rollout:
-                row["intrinsic_reward"] = rollout["intrinsic_reward"]
-            if ppo.sil is not None:
-                row.update(sil_buffer_steps=ppo.sil.buffer.steps, sil_buffer_episodes=len(ppo.sil.buffer))
-            log.write(row)
-            bar.set_postfix(sps=f"{row['sps']:.0f}", success="-" if row["success_rate"] is None
-                            else f"{row['success_rate']:.2f}",
-                            buffer=f"{len(buffer_returns)}/{ppo.buffer.capacity}" if ppo.buffer is not None else "-")
-            finished, replay_fractions, interval_steps = [], [], 0
-            replayed = {"steps": 0, "logp": 0.0, "match": 0, "completed": 0, "reward": 0.0}
-            if ppo.live_steps >= next_checkpoint or ppo.live_steps >= total:
-                rundir.save_checkpoint(ppo, config, run_dir, {"restarts": restarts, "wall_time": wall_time}, periodic=True)
-                next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]
-            if videos is not None and videos.due(ppo.live_steps):
-                videos.maybe_record(Policy(ppo.model), ppo.live_steps)
-            interval_start = time.perf_counter()
+                finished += rollout["finished"]
+                replay_fractions.append(rollout["replay_fraction"])
+                replayed["steps"] += rollout["replayed_steps"]
+                replayed["logp"] += rollout["replay_logp_sum"]
+                replayed["match"] += rollout["replay_match_sum"]
+                replayed["completed"] += rollout["replays_completed"]
+                replayed["reward"] += rollout["replay_reward_sum"]
+                interval_steps += rollout["live_steps"]
+                bar.update(min(ppo.live_steps, total) - bar.n)
+                if ppo.iteration % tcfg["log_every"] and ppo.live_steps < total and not stop.requested:
+                    continue
+                now = time.perf_counter()
+                interval_wall = now - interval_start
+                wall_time += interval_wall
+                successes = [e["success"] for e in finished if e["success"] is not None]
+                buffer_returns = ppo.buffer.returns() if ppo.buffer is not None else []
+                row = {
+                    "live_steps": ppo.live_steps, "replayed_steps": ppo.replayed_steps, "iteration": ppo.iteration,
+                    "episodes": ppo.episodes, "new_episodes": len(finished),
+                    "success_rate": float(np.mean(successes)) if successes else None,
+                    "episode_return": float(np.mean([e["return"] for e in finished])) if finished else None,
+                    "episode_length": float(np.mean([e["length"] for e in finished])) if finished else None,
+                    "sps": interval_steps / interval_wall if interval_wall > 0 else None,
+                    "replay_fraction": float(np.mean(replay_fractions)),
+                    # mean log-probability of the replayed actions under the policy that collected them, and the
+                    # share of them it would have chosen greedily: is REPLAY being imitated?
+                    "replay_logp": replayed["logp"] / replayed["steps"] if replayed["steps"] else None,
+                    "replay_match": replayed["match"] / replayed["steps"] if replayed["steps"] else None,
+                    # whole replays: the raw stored rewards of the replays completed in this interval, per replay
+                    # (the mean stored return: 1.0 on the binary tasks; a replay cut short would show less)
+                    "replays_completed": replayed["completed"],
+                    "replay_reward_per_episode": (replayed["reward"] / replayed["completed"]
+                                                  if replayed["completed"] else None),
+                    "buffer_size": len(buffer_returns), "buffer_min_return": min(buffer_returns, default=None),
+                    "buffer_mean_length": ppo.buffer.mean_length() if ppo.buffer is not None else None,
+                    "buffer_mean_age": ppo.buffer.mean_age(ppo.live_steps) if ppo.buffer is not None else None,
+                    "lr": lr, "wall_time": wall_time, "rss_mb": tree_rss_mb(),
+                    **{k: losses[k] for k in columns if k in losses},
+                }
+                if "intrinsic_reward" in rollout:
+                    row["intrinsic_reward"] = rollout["intrinsic_reward"]
+                if ppo.sil is not None:
+                    row.update(sil_buffer_steps=ppo.sil.buffer.steps, sil_buffer_episodes=len(ppo.sil.buffer))
+                log.write(row)
+                bar.set_postfix(sps=f"{row['sps']:.0f}", success="-" if row["success_rate"] is None
+                                else f"{row['success_rate']:.2f}",
+                                buffer=f"{len(buffer_returns)}/{ppo.buffer.capacity}" if ppo.buffer is not None else "-")
+                finished, replay_fractions, interval_steps = [], [], 0
+                replayed = {"steps": 0, "logp": 0.0, "match": 0, "completed": 0, "reward": 0.0}
+                if ppo.live_steps >= next_checkpoint or ppo.live_steps >= total:
+                    save_checkpoint(periodic=True)
+                    next_checkpoint = (ppo.live_steps // tcfg["checkpoint_every"] + 1) * tcfg["checkpoint_every"]
+                elif stop.requested:
+                    save_checkpoint(periodic=False)
+                if stop.requested and ppo.live_steps < total:
+                    break
+                if videos is not None and videos.due(ppo.live_steps):
+                    videos.maybe_record(Policy(ppo.model), ppo.live_steps)
+                interval_start = time.perf_counter()
     finally:
         bar.close()
         log.close()
         ppo.close()
         if videos is not None:
             videos.close()
+    if stop.requested and ppo.live_steps < total:
+        raise Stopped(stop.signum, f"{signal.Signals(stop.signum).name}: stopped at {ppo.live_steps:,} live steps "
+                                   f"with a checkpoint; `sipp-pomdp train --resume {run_dir}` goes on from there")
     rundir.save_final(ppo, config, run_dir)
     return row

@@ -28,6 +28,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import select
+import signal
 import threading
 import time
 import traceback
@@ -152,6 +153,9 @@ def _worker(conn, env_fns, poll_seconds: float = 0.0, parent: int | None = None)
     """A worker process: owns ``env_fns``' envs, answers reset/step/close; exits with ``parent``."""
     if parent is not None:
         _exit_with(parent)
+    # the terminal's Ctrl-C reaches the whole process group: the training process decides when to
+    # stop (after its iteration, run/stop.py) and closes this worker, or the worker exits with it
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         slots = EnvSlots(env_fns)
         conn.send(("ok", (slots.single_observation_space, slots.single_action_space)))

@@ -11,7 +11,7 @@ from sipp_pomdp.run.rundir import lock_holder
 from sipp_pomdp.run.sweep.display import Display
 from sipp_pomdp.run.sweep.grid import Cell, GridError
 from sipp_pomdp.run.sweep.planning import ELSEWHERE, to_do
-from sipp_pomdp.run.sweep.start import Stop, log_tail, start_train
+from sipp_pomdp.run.sweep.start import STOP_WAIT, Stop, log_tail, start_train
 
 
 def local_slots(cores: list[int], cores_per_run: int, gpu_ids: list[str], gpus_per_run: float
@@ -84,11 +84,15 @@ def run_local(cells: list[Cell], states: dict[str, str], display: Display, cores
             time.sleep(0.5)
     except (Stop, KeyboardInterrupt):
         for cell, proc in running.values():
-            proc.terminate()  # train unwinds on SIGTERM; the run resumes from its last checkpoint
+            proc.terminate()  # train checkpoints at its iteration's end on SIGTERM, and resumes from there
             states[cell.name] = "stopped"
+        if running:
+            display.event(f"stopping: {len(running)} run(s) checkpoint at the end of their iteration "
+                          f"(up to {STOP_WAIT:.0f} s; Ctrl-C again to stop at once)")
+        deadline = time.monotonic() + STOP_WAIT
         for _, proc in running.values():
             try:
-                proc.wait(timeout=30)
+                proc.wait(timeout=max(0.0, deadline - time.monotonic()))
             except subprocess.TimeoutExpired:
                 proc.kill()
         raise

@@ -15,10 +15,11 @@ from sipp_pomdp.run.rundir import lock_holder
 from sipp_pomdp.run.sweep.display import Display
 from sipp_pomdp.run.sweep.grid import Cell, GridError
 from sipp_pomdp.run.sweep.planning import RunningElsewhere, read_progress, to_do
-from sipp_pomdp.run.sweep.start import Stop, log_tail, start_train
+from sipp_pomdp.run.sweep.start import STOP_WAIT, Stop, log_tail, start_train
 
 TOKEN_FILE = ".sweep"  # in OUT: a random token that every Ray worker must read back (a shared path)
-UNLOCK_WAIT = 30.0  # seconds a Ray task waits for a run's lock: a retried task's old train may still be unwinding
+UNLOCK_WAIT = STOP_WAIT + 10.0  # seconds a Ray task waits for a run's lock: a retried task's old train may
+# still be finishing its iteration and checkpoint
 
 
 def check_shared_folder(out: Path, token: str) -> None:

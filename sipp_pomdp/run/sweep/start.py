@@ -51,6 +51,11 @@ def log_tail(cell: Cell, lines: int = 3) -> str:
     return " | ".join(ln.strip() for ln in text.strip().splitlines()[-lines:])
 
 
+# seconds a stopped train is given to finish its iteration and write its checkpoint (run/stop.py)
+# before it is killed: an iteration of 1024 steps took 5-50 s on a 2-core AVX2 CPU
+STOP_WAIT = 120.0
+
+
 class Stop(Exception):
     """SIGTERM or Ctrl-C: stop the runs (each resumes from its last checkpoint next time)."""
 
