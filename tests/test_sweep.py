@@ -60,6 +60,7 @@ def _wait_for_a_row(sweep: subprocess.Popen, run_dir: Path, timeout: float = 300
             break
         time.sleep(0.1)
     assert sweep.poll() is None, sweep.stderr.read().decode()
+    assert (run_dir / "metrics.csv").is_file() and _live_steps(run_dir), f"no metrics row in {timeout:.0f} s"
 
 
 def _assert_finished(out: Path) -> None:
@@ -210,8 +211,8 @@ RAY_AGENTS = ("ray::DashboardAgent", "ray::RuntimeEnvAgent")
 
 def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_driver(tmp_path):
     """Issue 25: every socket a Ray that the sweep starts itself listens on is on loopback; when
-    the driver is killed with SIGKILL, its train, the train's env workers and Ray's own processes
-    exit within 10 s (Ray's two agents within 70 s); the sweep run again resumes the run with no
+    the driver is killed with SIGKILL, its train (after its iteration's checkpoint), the train's env
+    workers and Ray's own processes exit within 30 s (Ray's two agents within 70 s); the sweep run again resumes the run with no
     row lost or twice."""
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
     psutil = pytest.importorskip("psutil")
@@ -242,7 +243,7 @@ def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_dri
         killed = time.monotonic()
         for p in trains:  # it may now see its parent's death signal (SIGTERM waits while stopped)
             p.resume()
-        gone, alive = psutil.wait_procs([p for p in started if p not in agents], timeout=10)
+        gone, alive = psutil.wait_procs([p for p in started if p not in agents], timeout=30)
         assert not alive, [(p.pid, p.name()) for p in alive]
         assert not (run_dir / "final.pt").exists()
         # run again (on the local backend: the resume is the same, without a second Ray's start)
@@ -277,7 +278,7 @@ time.sleep(600)
 def test_a_cluster_stops_the_train_of_a_sweep_whose_driver_was_killed(tmp_path):
     """Issue 25: on a cluster (--address), the sweep killed with SIGKILL leaves a task without its
     driver; Ray stops the task's worker, and its train (PR_SET_PDEATHSIG) and env workers go with
-    it, within 10 s, while the cluster itself lives on."""
+    it, within 30 s (after the iteration's checkpoint), while the cluster itself lives on."""
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
     psutil = pytest.importorskip("psutil")
     grid = _grid(tmp_path, ONE_RUN_GRID)
@@ -299,7 +300,7 @@ def test_a_cluster_stops_the_train_of_a_sweep_whose_driver_was_killed(tmp_path):
         task = [trains[0].parent(), trains[0], *trains[0].children(recursive=True)]  # Ray's worker, train, env workers
         os.kill(sweep.pid, signal.SIGKILL)
         sweep.wait()
-        gone, alive = psutil.wait_procs(task, timeout=10)
+        gone, alive = psutil.wait_procs(task, timeout=30)
         assert not alive, [(p.pid, p.name()) for p in alive]
         assert head.poll() is None and any(p.is_running() and p.name() == "raylet" for p in cluster)
     finally:
