@@ -1,0 +1,7 @@
+# Which code trained this run: an entry per start and resume (report reads it)
+starts:
+- live_steps: 0
+  iteration: 0
+  commit: 45224fc88a02ecd07fca9dbfaa1a670413d75b38
+  dirty: false
+  time: 2026-12-22T00:02:38+0000

@@ -1,0 +1,12 @@
+# Which code trained this run: an entry per start and resume (report reads it)
+starts:
+- live_steps: 0
+  iteration: 0
+  commit: 31a29592ed6989d0d1c9e7c1cf76a6e05d5492fd
+  dirty: false
+  time: 2026-12-22T01:48:19+0000
+- live_steps: 20480
+  iteration: 20
+  commit: 31a29592ed6989d0d1c9e7c1cf76a6e05d5492fd
+  dirty: false
+  time: 2026-12-22T06:10:10+0000
