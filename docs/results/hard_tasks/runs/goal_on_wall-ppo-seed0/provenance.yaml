@@ -1,0 +1,12 @@
+# Which code trained this run: an entry per start and resume (report reads it)
+starts:
+- live_steps: 0
+  iteration: 0
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-22T06:32:39+0000
+- live_steps: 402432
+  iteration: 393
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-22T07:32:23+0000
