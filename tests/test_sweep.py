@@ -212,8 +212,8 @@ RAY_AGENTS = ("ray::DashboardAgent", "ray::RuntimeEnvAgent")
 def test_a_ray_the_sweep_starts_listens_on_loopback_and_goes_with_its_killed_driver(tmp_path):
     """Issue 25: every socket a Ray that the sweep starts itself listens on is on loopback; when
     the driver is killed with SIGKILL, its train (after its iteration's checkpoint), the train's env
-    workers and Ray's own processes exit within 30 s (Ray's two agents within 70 s); the sweep run again resumes the run with no
-    row lost or twice."""
+    workers and Ray's own processes exit within 30 s (Ray's two agents within 70 s); the sweep run
+    again resumes the run with no row lost or twice."""
     pytest.importorskip("ray", reason="Ray is not installed (pip install 'sipp-pomdp[ray]')")
     psutil = pytest.importorskip("psutil")
     grid = _grid(tmp_path, ONE_RUN_GRID)

@@ -136,23 +136,30 @@ def test_tree_rss_counts_the_processes_below_this_one():
         child.wait()
 
 
-def _train_and_kill(run_dir: Path) -> None:
-    args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
+def _train_and_signal(args: list[str], run_dir: Path, signum: int) -> tuple[int, str]:
+    """Start `train ARGS`, send it ``signum`` once it has written two metrics rows, and return its
+    exit code and stderr."""
     proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 300
         while time.monotonic() < deadline and proc.poll() is None:
             if (run_dir / "metrics.csv").exists() and len(_rows(run_dir)) >= 2:
                 break
-            time.sleep(0.2)
-        assert proc.poll() is None, proc.stderr.read().decode()
-        os.kill(proc.pid, signal.SIGKILL)
-        proc.wait()
+            time.sleep(0.1)
+        assert proc.poll() is None, proc.stderr.read()
+        os.kill(proc.pid, signum)
+        _, stderr = proc.communicate(timeout=120)
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert proc.returncode == -signal.SIGKILL
+    return proc.returncode, stderr
+
+
+def _train_and_kill(run_dir: Path) -> None:
+    args = [*TINY, "--agent", "sipp_replay", "--steps", "512", "--run-dir", str(run_dir)]
+    returncode, _ = _train_and_signal(args, run_dir, signal.SIGKILL)
+    assert returncode == -signal.SIGKILL
     assert not (run_dir / "final.pt").exists()
 
 
@@ -189,21 +196,8 @@ def test_sigterm_stops_at_the_iteration_end_with_a_checkpoint_that_resume_goes_o
     run_dir = tmp_path / "stopped"
     args = [*TINY, "--agent", "sipp_replay", "--steps", "1280", "--set", "train.checkpoint_every=100000",
             "--run-dir", str(run_dir)]
-    proc = subprocess.Popen([sys.executable, "-m", "sipp_pomdp", "train", *args],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    try:
-        deadline = time.monotonic() + 300
-        while time.monotonic() < deadline and proc.poll() is None:
-            if (run_dir / "metrics.csv").exists() and len(_rows(run_dir)) >= 2:
-                break
-            time.sleep(0.1)
-        assert proc.poll() is None, proc.stderr.read()
-        os.kill(proc.pid, signal.SIGTERM)
-        _, stderr = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-    assert proc.returncode == 143, stderr
+    returncode, stderr = _train_and_signal(args, run_dir, signal.SIGTERM)
+    assert returncode == 143, stderr
     rows = _rows(run_dir)
     stopped_at = int(rows[-1]["live_steps"])
     assert 256 <= stopped_at < 1280 and not (run_dir / "final.pt").exists()
