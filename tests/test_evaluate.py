@@ -1,10 +1,12 @@
 """`sipp-pomdp evaluate`: fixed seeds disjoint from training, the same number
-for the same seeds, a Wilson interval, pass/fail per arena."""
+for the same seeds, a Wilson interval, pass/fail per arena, how near each
+episode came to its goal."""
 
 import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import torch
 
@@ -12,7 +14,10 @@ from sipp_pomdp.agent import checkpoint, load_policy
 from sipp_pomdp.agent.networks import ActorCritic
 from sipp_pomdp.run.config import resolve_config
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, evaluation_seeds, training_seeds
-from sipp_pomdp.run.evaluate import evaluate, summarize, wilson_interval
+from sipp_pomdp.arena.env import ArenaEnv
+from sipp_pomdp.arena.scripted import WaypointController, task_route
+from sipp_pomdp.envs import resolve_arena
+from sipp_pomdp.run.evaluate import Approach, RandomPolicy, evaluate, format_result, summarize, wilson_interval
 
 
 @pytest.fixture(scope="module")
@@ -98,3 +103,49 @@ def test_cli_random_atari_rejects_an_unknown_game():
                          capture_output=True, text=True)
     assert out.returncode == 2
     assert "unknown Atari game 'NoSuchGame'" in out.stderr
+
+
+def _approach_along(env, route, max_steps=1000) -> tuple[Approach, dict]:
+    controller = WaypointController(route)
+    _, info = env.reset(seed=0)
+    approach = Approach(info)
+    for _ in range(max_steps):
+        _, _, terminated, truncated, info = env.step(controller.act(env))
+        approach.update(info)
+        if terminated or truncated:
+            break
+    return approach, info
+
+
+def test_approach_tells_a_climb_onto_the_wall_from_the_floor_and_the_goal_reached():
+    env = ArenaEnv(resolve_arena("goal_on_wall"))
+    env.reset(seed=0)
+    start = float(np.linalg.norm(env.agent_position - env.goal_positions()[0]))
+    route = task_route("goal_on_wall", env)
+    try:
+        floor, info = _approach_along(env, route[:1], max_steps=60)  # the first leg, on the floor
+        assert not info["success"]
+        assert floor.result()["highest"] < 0.05 and floor.result()["goal_height"] == pytest.approx(2.0)
+        up_and_off, info = _approach_along(env, route[:-2] + [(20, 22), (14, 22)], max_steps=400)
+        assert not info["success"] and info["agent_pos"][1] < 0.05  # it fell off the wall again
+        assert up_and_off.result()["highest"] > 1.9  # but it had climbed to the goal's height
+        solved, info = _approach_along(env, route)
+        assert info["success"]
+        assert solved.result()["closest_to_goal"] < 1.5 < start  # goal and agent are each about 1 across
+    finally:
+        env.close()
+
+
+def test_evaluate_reports_how_near_and_whether_a_raised_goals_height_was_reached(untrained_checkpoint):
+    config = resolve_config("ppo", "arena", "goal_on_wall", 0, sets=["env.max_steps=15"])
+    result = evaluate(RandomPolicy(), config["env"], episodes=3, num_envs=3)
+    for e in result["episodes"]:
+        assert e["goal_height"] == pytest.approx(2.0) and e["highest"] < 0.05 and e["closest_to_goal"] > 2.0
+    s = result["summary"]
+    assert s["reached_goal_height"] == 0.0 and s["reached_goal_height_ci95"][0] == pytest.approx(0.0, abs=1e-12)
+    assert s["closest_to_goal_median"] == pytest.approx(np.median([e["closest_to_goal"] for e in result["episodes"]]))
+    assert "reached the raised goal's height in 0.000 of episodes" in format_result(result, "random")
+    # On the flat goal task nothing is raised: the closest approach, no height to reach.
+    policy, config = load_policy(untrained_checkpoint)
+    flat = evaluate(policy, config["env"], episodes=2, num_envs=2)["summary"]
+    assert flat["closest_to_goal_median"] > 0 and "reached_goal_height" not in flat

@@ -7,6 +7,11 @@ and episode count always give the same figure, however many envs run side by
 side. The success rate comes with a 95% Wilson score interval; on Atari the
 mean raw score with a normal-approximation 95% interval. For arena files with
 a pass mark, the pass rate per arena.
+
+On the arenas each episode also records how near it came (``Approach``): its
+closest approach to the goal and the highest point the agent reached. A binary
+reward says only that a policy never succeeds; these say how far it got, for
+example whether it ever climbed onto goal_on_wall's wall.
 """
 
 from __future__ import annotations
@@ -48,6 +53,40 @@ def random_atari_policy(game: str) -> RandomPolicy:
         return RandomPolicy(int(env.action_space.n))
     finally:
         env.close()
+
+
+GOAL_LEVEL_TOLERANCE = 0.25  # arena units below the goal's base that still count as at its height
+RAISED_GOAL = 0.5  # a goal this far above the agent's start is raised (on a wall, a platform)
+
+
+class Approach:
+    """How near one arena episode came to its goal, from the env's ``info`` at each step.
+
+    ``closest_to_goal``: the least distance (arena units, x, y and z) between the agent's base and
+    the nearest good goal's base over the steps where a goal was left (an eaten goal has no
+    position). ``highest``: the greatest height of the agent's base above the floor, to compare
+    with ``goal_height``, the goal's base at the episode's start.
+    """
+
+    def __init__(self, info: dict):
+        self.closest = math.inf
+        self.highest = -math.inf
+        self.goal_height = float(info["goal_pos"][1])
+        self.update(info)
+
+    def update(self, info: dict) -> None:
+        agent, goal = info["agent_pos"], info["goal_pos"]
+        self.highest = max(self.highest, float(agent[1]))
+        if not np.isnan(goal).any():
+            self.closest = min(self.closest, float(np.linalg.norm(np.asarray(agent) - np.asarray(goal))))
+
+    def result(self) -> dict:
+        return {"closest_to_goal": self.closest if math.isfinite(self.closest) else None,
+                "highest": self.highest, "goal_height": self.goal_height}
+
+
+def _tracks_approach(info: dict) -> bool:
+    return "agent_pos" in info and "goal_pos" in info and not np.isnan(info["goal_pos"]).any()
 
 
 def run_competition(policy, env_config: dict, files, episodes: int | None = None, num_envs: int = 8,
@@ -110,6 +149,7 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
     slot_episode = [-1] * len(envs)
     obs = [None] * len(envs)
     rngs = [None] * len(envs)
+    approach: list[Approach | None] = [None] * len(envs)
     returns = np.zeros(len(envs))
     lengths = np.zeros(len(envs), dtype=np.int64)
     next_episode = 0
@@ -122,7 +162,8 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
             policy.reset(i)
         slot_episode[i] = next_episode
         if next_episode < episodes:
-            obs[i], _ = envs[i].reset(seed=seeds[next_episode])
+            obs[i], info = envs[i].reset(seed=seeds[next_episode])
+            approach[i] = Approach(info) if _tracks_approach(info) else None
             rngs[i] = np.random.default_rng(seeds[next_episode])
             returns[i], lengths[i] = 0.0, 0
         next_episode += 1
@@ -140,12 +181,15 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
                 obs[i], reward, terminated, truncated, info = envs[i].step(int(action))
                 returns[i] += reward
                 lengths[i] += 1
+                if approach[i] is not None:
+                    approach[i].update(info)
                 if terminated or truncated:
                     results[slot_episode[i]] = {
                         "seed": seeds[slot_episode[i]], "return": float(returns[i]), "length": int(lengths[i]),
                         "success": bool(info["success"]) if "success" in info else None,
                         "passed": None if info.get("passed") is None else bool(info["passed"]),
                         "arena_index": None if info.get("arena_index") is None else int(info["arena_index"]),
+                        **(approach[i].result() if approach[i] is not None else {}),
                     }
                     bar.update(1)
                     begin(i)
@@ -168,6 +212,14 @@ def summarize(results: list[dict], env_config: dict, deterministic: bool) -> dic
         wins = sum(r["success"] for r in results)
         summary["success_rate"] = wins / n
         summary["success_ci95"] = list(wilson_interval(wins, n))
+    near = [r for r in results if r.get("closest_to_goal") is not None]
+    if near and len(near) == n:
+        summary["closest_to_goal_median"] = float(np.median([r["closest_to_goal"] for r in near]))
+        summary["highest_median"] = float(np.median([r["highest"] for r in near]))
+        if any(r["goal_height"] > RAISED_GOAL for r in near):
+            up = sum(r["highest"] >= r["goal_height"] - GOAL_LEVEL_TOLERANCE for r in near)
+            summary["reached_goal_height"] = up / n
+            summary["reached_goal_height_ci95"] = list(wilson_interval(up, n))
     passed = [r for r in results if r["passed"] is not None]
     if passed:
         per_arena = {}
@@ -189,6 +241,13 @@ def format_result(result: dict, source) -> str:
         lines.append(f"success rate {s['success_rate']:.3f}  (95% Wilson CI {lo:.3f}-{hi:.3f})")
     lo, hi = s["return_ci95"]
     lines.append(f"mean return {s['mean_return']:.3f}  (95% CI {lo:.3f}-{hi:.3f})")
+    if "closest_to_goal_median" in s:
+        lines.append(f"closest approach to the goal: median {s['closest_to_goal_median']:.2f} units; "
+                     f"highest point reached: median {s['highest_median']:.2f}")
+    if "reached_goal_height" in s:
+        lo, hi = s["reached_goal_height_ci95"]
+        lines.append(f"reached the raised goal's height in {s['reached_goal_height']:.3f} of episodes  "
+                     f"(95% Wilson CI {lo:.3f}-{hi:.3f})")
     for arena, v in s.get("pass_by_arena", {}).items():
         lines.append(f"arena {arena}: passed {v['passed']}/{v['episodes']} ({v['pass_rate']:.2f})")
     return "\n".join(lines)
