@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from sipp_pomdp.cores import usable_cores
 from sipp_pomdp.run.config import resolve_config, with_precision
 from sipp_pomdp.run.sweep import (RAY_LOOPBACK_ENV, GridError, check_shared_folder, load_grid, local_slots, plan,
                                   sweeps_dir)
@@ -117,7 +118,9 @@ def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
             time.sleep(0.1)
         assert proc.poll() is None, proc.stderr.read().decode()
         started = psutil.Process(proc.pid).children(recursive=True)
-        assert sum("sipp_pomdp train" in " ".join(p.cmdline()) for p in started) == 2  # one a core
+        # one a core: both runs on two cores, one at a time where the tests were given a single core
+        expected = min(len(RUNS), usable_cores())
+        assert sum("sipp_pomdp train" in " ".join(p.cmdline()) for p in started) == expected
         os.kill(proc.pid, signal.SIGKILL)  # the sweep only
         proc.wait()
         gone, alive = psutil.wait_procs(started, timeout=30)
