@@ -56,7 +56,7 @@ def random_atari_policy(game: str) -> RandomPolicy:
 
 
 GOAL_LEVEL_TOLERANCE = 0.25  # arena units below the goal's base that still count as at its height
-RAISED_GOAL = 0.5  # a goal this far above the agent's start is raised (on a wall, a platform)
+RAISED_GOAL = 0.5  # a goal whose base is this far above the floor is raised (on a wall, a platform)
 
 
 class Approach:
@@ -212,12 +212,11 @@ def summarize(results: list[dict], env_config: dict, deterministic: bool) -> dic
         wins = sum(r["success"] for r in results)
         summary["success_rate"] = wins / n
         summary["success_ci95"] = list(wilson_interval(wins, n))
-    near = [r for r in results if r.get("closest_to_goal") is not None]
-    if near and len(near) == n:
-        summary["closest_to_goal_median"] = float(np.median([r["closest_to_goal"] for r in near]))
-        summary["highest_median"] = float(np.median([r["highest"] for r in near]))
-        if any(r["goal_height"] > RAISED_GOAL for r in near):
-            up = sum(r["highest"] >= r["goal_height"] - GOAL_LEVEL_TOLERANCE for r in near)
+    if results and all(r.get("closest_to_goal") is not None for r in results):  # every episode tracked
+        summary["closest_to_goal_median"] = float(np.median([r["closest_to_goal"] for r in results]))
+        summary["highest_median"] = float(np.median([r["highest"] for r in results]))
+        if any(r["goal_height"] > RAISED_GOAL for r in results):
+            up = sum(r["highest"] >= r["goal_height"] - GOAL_LEVEL_TOLERANCE for r in results)
             summary["reached_goal_height"] = up / n
             summary["reached_goal_height_ci95"] = list(wilson_interval(up, n))
     passed = [r for r in results if r["passed"] is not None]
