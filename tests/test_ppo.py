@@ -391,3 +391,44 @@ def test_after_the_rnd_warm_up_every_slot_starts_its_first_episode_from_a_reset(
     for i, episode in enumerate(stored):
         assert np.array_equal(episode.frames[0], reset_obs[i][-1])
         assert len(episode) == 6
+
+
+def _unrewarded_corridor():
+    """The corridor with every reward zeroed: episodes end at the goal or the time limit, never rewarded."""
+    return gym.wrappers.FrameStackObservation(
+        gym.wrappers.TransformReward(Corridor(goal=3, max_steps=6), lambda r: 0.0), 4, padding_type="reset")
+
+
+def _train_unrewarded(agent: str, iterations: int = 3):
+    torch.manual_seed(3)
+    # SIL's updates may start at once and REPLAY replays half its slots' episodes: only the empty
+    # buffers can keep them out
+    sets = ["ppo.n_steps=16", "ppo.epochs=2", "ppo.minibatches=2", "sil.min_steps=0", "replay.prob=0.5"]
+    cfg = resolve_config(agent, "arena", "goal", 0, sets=sets)["agent"]
+    ppo = PPO(make_slots([_unrewarded_corridor] * 2), cfg, seed=3)
+    ppo.start([0, 1])
+    stats = []
+    for _ in range(iterations):
+        collected = ppo.collect()
+        ppo.compute_advantages()
+        stats.append({**collected, **ppo.update()})
+    return ppo, stats
+
+
+@pytest.mark.parametrize("agent", ["sipp_replay", "sil_ppo"])
+def test_until_a_rewarded_episode_replay_and_sil_train_exactly_as_ppo(agent):
+    """docs/results.md's hard tasks rest on this: while no episode has been rewarded, REPLAY's and
+    SIL's buffers stay empty, and neither draws a random number nor takes a gradient step, so a
+    run is PPO's run bit for bit (on one machine and code path)."""
+    base, base_stats = _train_unrewarded("ppo")
+    other, other_stats = _train_unrewarded(agent)
+    assert base.episodes == other.episodes > 2  # episodes ended, none rewarded
+    assert other.replayed_steps == 0
+    if agent == "sipp_replay":
+        assert len(other.buffer) == 0
+    else:
+        assert other.sil.buffer.steps == 0 and all(s["sil_updates"] == 0 for s in other_stats)
+    for a, b in zip(base_stats, other_stats):
+        for key in ("live_steps", "loss", "policy_loss", "value_loss", "entropy", "approx_kl", "grad_norm"):
+            assert a[key] == b[key], key
+    assert all(torch.equal(p, q) for p, q in zip(base.model.parameters(), other.model.parameters()))

@@ -4,9 +4,9 @@ starts:
   iteration: 0
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
-  time: 2026-12-22T06:32:39+0000
-- live_steps: 402432
-  iteration: 393
+  time: 2026-12-22T11:52:58+0000
+- live_steps: 9216
+  iteration: 9
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
-  time: 2026-12-22T07:32:23+0000
+  time: 2026-12-22T12:18:21+0000

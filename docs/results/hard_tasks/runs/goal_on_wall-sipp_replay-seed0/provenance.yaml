@@ -4,4 +4,9 @@ starts:
   iteration: 0
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
-  time: 2026-12-22T07:32:22+0000
+  time: 2026-12-22T11:52:58+0000
+- live_steps: 12288
+  iteration: 12
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-22T12:18:21+0000
