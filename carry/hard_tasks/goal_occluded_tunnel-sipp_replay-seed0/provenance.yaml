@@ -5,3 +5,13 @@ starts:
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
   time: 2026-12-23T18:59:20+0000
+- live_steps: 303752
+  iteration: 409
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-23T21:11:34+0000
+- live_steps: 303752
+  iteration: 409
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-23T22:08:59+0000
