@@ -15,3 +15,13 @@ starts:
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
   time: 2026-12-23T22:08:59+0000
+- live_steps: 588867
+  iteration: 806
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T00:31:53+0000
+- live_steps: 659571
+  iteration: 901
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T01:23:58+0000
