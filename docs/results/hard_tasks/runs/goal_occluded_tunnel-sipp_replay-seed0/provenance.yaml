@@ -25,3 +25,8 @@ starts:
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
   time: 2026-12-24T01:23:58+0000
+- live_steps: 966403
+  iteration: 1322
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T03:41:32+0000
