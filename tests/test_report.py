@@ -325,3 +325,52 @@ def test_replay_diagnostics_show_whole_replays_and_the_buffer_over_time(tmp_path
     md, text = diagnostics_tables([report.load_run(run)])
     assert "| r | 200 | 100 | 0 | 0.00 | – |" in md and text.splitlines()[0].startswith("run,task,agent")
     assert diagnostics_tables([report.load_run(make_run(tmp_path / "b", "p", "goal", "ppo", 0, [1], [0]))]) is None
+
+
+def test_sample_efficiency_separates_agents_that_tie_at_the_ceiling(tmp_path, capsys):
+    """Both agents end at 1.0, so the final values tie (P = 0.5); REPLAY learns at 20k live steps and
+    PPO at 60k, so the area under the curve and the steps to 0.9 tell them apart (P = 1.0)."""
+    steps = np.arange(1, 101) * 1000
+    learned_at = {"sipp_replay": [20_000, 25_000, 30_000], "ppo": [60_000, 65_000, 70_000]}
+    for agent, starts in learned_at.items():
+        for seed, start in enumerate(starts):
+            make_run(tmp_path / "runs", f"{agent}_{seed}", "goal_occluded_tunnel", agent, seed, steps,
+                     [float(s >= start) for s in steps], episodes=[10] * len(steps))
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    final = {r["agent"]: r for r in read_csv(out / "improvement.csv")}
+    assert float(final["sipp_replay"]["probability"]) == pytest.approx(0.5)
+    runs = {(r["agent"], r["seed"]): r for r in read_csv(out / "efficiency.csv")}
+    for agent, starts in learned_at.items():
+        for seed, start in enumerate(starts):
+            row = runs[agent, str(seed)]
+            # 0 until start - 1000, 1 from start, linear between: the area lost is (start - 2000) + 500
+            assert float(row["auc"]) == pytest.approx(1 - (start - 1500) / 99_000)
+            # 10 episodes a row: the trailing 50 are 5 rows, 0.5 after 3 rows of success, 0.9 after 5
+            assert int(row["live_steps_to_0.5"]) == start + 2000
+            assert int(row["live_steps_to_0.9"]) == start + 4000
+    text = (out / "efficiency.md").read_text()
+    assert "goal_occluded_tunnel: P(sipp_replay > ppo) = 1.00 [1.00, 1.00]" in text
+    assert "| 22k, 27k, 32k | 24k, 29k, 34k |" in text
+
+
+def test_auc_is_taken_over_the_live_steps_every_run_of_the_task_reached(tmp_path):
+    """A run that went further is cut to the shortest run's reach: its success after 10k does not
+    count, so an agent cannot win on AUC by having run longer."""
+    short = make_run(tmp_path / "runs", "short", "goal", "ppo", 0, [1000, 10_000], [0.5, 0.5])
+    long = make_run(tmp_path / "runs", "long", "goal", "sipp_replay", 0, [1000, 10_000, 100_000], [0.5, 0.5, 1.0])
+    groups = report.group_runs([report.load_run(short), report.load_run(long)])
+    found = {e.auc.agent: e for e in report.efficiencies(groups)}
+    assert found["sipp_replay"].window == found["ppo"].window == (1000.0, 10_000.0)
+    assert found["sipp_replay"].auc.finals[0] == pytest.approx(0.5)
+    assert found["sipp_replay"].reached == [{0.5: None, 0.9: None}]  # one episode a row: never 50
+
+
+def test_steps_to_success_takes_whole_rows_of_the_trailing_episodes(tmp_path):
+    """30 failures, then 30 and 30 successes: the trailing 50 episodes reach 0.5 with the second row
+    (rows 1-2 hold 60 episodes, 30 won) and 0.9 with the third (rows 2-3: 60 of 60)."""
+    path = make_run(tmp_path, "run", "goal", "ppo", 0, [100, 200, 300], [0.0, 1.0, 1.0], episodes=[30, 30, 30])
+    run = report.load_run(path)
+    assert report.steps_to_success(run, 0.5) == 200
+    assert report.steps_to_success(run, 0.9) == 300
+    assert report.steps_to_success(run, 0.9, episodes=90) is None  # all 90 hold a third of failures

@@ -34,6 +34,11 @@ How the numbers are made, so a reader can check them:
   each arena task, every agent with 3 or more runs there: the fraction of its
   runs whose final value exceeds tau, with 95% bootstrap bands
   (``profiles.png/.svg``); a panel names the agents it leaves out for too few runs.
+- **Sample efficiency** (``efficiency.md``, ``efficiency.csv``; module ``efficiency``): per run
+  the area under its learning curve over a window of live steps common to the task's runs, and
+  the live steps at which its success rate over the trailing 50 episodes first reached 0.5 and
+  0.9; across seeds the AUC's mean, std and IQM, and the probability of improvement on it. On a
+  task every agent learns, the final values tie at the ceiling while these still differ.
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures
   quoted from the paper, and one learning-curve plot per game, with frames
   (live steps x 4, the frame-skip) on the x-axis.
@@ -41,13 +46,16 @@ How the numbers are made, so a reader can check them:
 Every output file is written to a temporary name and renamed into place.
 
 The modules: ``runs`` (find, load, group and align runs), ``stats`` (final values, rliable's
-IQM, CIs and probability of improvement), ``tables`` (Markdown and CSV), ``plots`` (curves and
-performance profiles), ``atari`` (the ``--atari`` table and curves) and ``make`` (the whole
-report); this package re-exports their public names.
+IQM, CIs and probability of improvement), ``efficiency`` (AUC and steps to a success rate),
+``tables`` (Markdown and CSV), ``plots`` (curves and performance profiles), ``atari`` (the
+``--atari`` table and curves) and ``make`` (the whole report); this package re-exports their
+public names.
 """
 
 from sipp_pomdp.run.report.atari import (ATARI_AGENT_LABELS, ATARI_FRAME_SKIP, PAPER_ATARI_FRAMES, PAPER_ATARI_SCORES,
                                          atari_label, atari_table_csv, atari_table_markdown, make_atari_report)
+from sipp_pomdp.run.report.efficiency import (THRESHOLDS, TRAILING_EPISODES, Efficiency, area_under_curve,
+                                              efficiencies, steps_to_success, task_window)
 from sipp_pomdp.run.report.make import make_report
 from sipp_pomdp.run.report.plots import MIN_RUNS_FOR_PROFILES, plot_curves, plot_performance_profiles
 from sipp_pomdp.run.report.runs import (TASK_ORDER, ReportError, Run, RunNotReady, aligned_curves, find_run_dirs,
@@ -56,19 +64,22 @@ from sipp_pomdp.run.report.runs import (TASK_ORDER, ReportError, Run, RunNotRead
 from sipp_pomdp.run.report.stats import (BASELINE_AGENT, BOOTSTRAP_RESAMPLES, CONFIDENCE, IMPROVEMENT_PAIRS,
                                          Improvement, Summary, final_value, improvement_pairs, improvements,
                                          interquartile_mean, iqm_confidence_interval, probability_of_improvement,
-                                         summarize)
-from sipp_pomdp.run.report.tables import (final_table_csv, final_table_markdown, format_steps, improvements_csv,
+                                         summarize, summarize_values)
+from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table_markdown, final_table_csv,
+                                          final_table_markdown, format_steps, improvements_csv,
                                           improvements_markdown, markdown_table, runs_table_csv,
                                           trained_with_markdown)
 
 __all__ = [
     "ATARI_AGENT_LABELS", "ATARI_FRAME_SKIP", "BASELINE_AGENT", "BOOTSTRAP_RESAMPLES", "CONFIDENCE",
     "IMPROVEMENT_PAIRS", "MIN_RUNS_FOR_PROFILES", "PAPER_ATARI_FRAMES", "PAPER_ATARI_SCORES", "TASK_ORDER",
-    "Improvement", "ReportError", "Run", "RunNotReady", "Summary",
-    "aligned_curves", "atari_label", "atari_table_csv", "atari_table_markdown", "final_table_csv",
+    "THRESHOLDS", "TRAILING_EPISODES", "Efficiency", "Improvement", "ReportError", "Run", "RunNotReady", "Summary",
+    "aligned_curves", "area_under_curve", "atari_label", "efficiencies", "efficiency_table_csv",
+    "efficiency_table_markdown", "atari_table_csv", "atari_table_markdown", "final_table_csv",
     "final_table_markdown", "final_value", "find_run_dirs", "format_steps", "group_runs", "improvement_pairs",
     "improvements", "improvements_csv", "improvements_markdown", "interpolate_on_grid", "interquartile_mean",
     "iqm_confidence_interval", "load_run", "load_runs", "make_atari_report", "make_report", "markdown_table",
     "plot_curves", "plot_performance_profiles", "probability_of_improvement", "replay_rules", "runs_table_csv",
-    "smooth", "step_grid", "summarize", "trained_with_markdown",
+    "smooth", "step_grid", "steps_to_success", "summarize", "summarize_values", "task_window",
+    "trained_with_markdown",
 ]

@@ -6,24 +6,28 @@ from __future__ import annotations
 from pathlib import Path
 
 from sipp_pomdp.run.diagnostics import diagnostics_tables
+from sipp_pomdp.run.report.efficiency import efficiencies
 from sipp_pomdp.run.report.plots import plot_curves, plot_performance_profiles
 from sipp_pomdp.run.report.runs import group_runs, load_runs
 from sipp_pomdp.run.report.stats import improvements, summarize
-from sipp_pomdp.run.report.tables import (final_table_csv, final_table_markdown, improvements_csv,
-                                          improvements_markdown, runs_table_csv, trained_with_markdown,
-                                          write_texts)
+from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table_markdown, final_table_csv,
+                                          final_table_markdown, improvements_csv, improvements_markdown,
+                                          runs_table_csv, trained_with_markdown, write_texts)
 
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
                 grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
-    """Curves (curves.png/.svg), tables (final.md, final.csv, runs.csv), and where the runs allow,
-    the probability of improvement (in final.md, improvement.csv) and performance profiles
+    """Curves (curves.png/.svg), tables (final.md, final.csv, runs.csv), sample efficiency
+    (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
+    final.md, improvement.csv, and on the AUC in efficiency.md) and performance profiles
     (profiles.png/.svg) in `out`."""
     out = Path(out)
     runs = load_runs(run_dirs)
     groups = group_runs(runs)
     summaries = [summarize(task, agent, members, final_fraction) for (task, agent), members in groups.items()]
     found = improvements(summaries)
+    efficiency = efficiencies(groups)
+    faster = improvements([e.auc for e in efficiency])
     written = plot_curves(groups, out / "curves", smooth_window, grid_points)
     written += plot_performance_profiles(summaries, out / "profiles")
     outputs = [
@@ -31,6 +35,9 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
          + trained_with_markdown(groups)),
         ("final.csv", final_table_csv(summaries, final_fraction)),
         ("runs.csv", runs_table_csv(groups, final_fraction)),
+        ("efficiency.md", efficiency_table_markdown(efficiency)
+         + improvements_markdown(faster, "Probability of improvement on the AUC", "has a larger AUC")),
+        ("efficiency.csv", efficiency_table_csv(efficiency)),
     ]
     if found:
         outputs.append(("improvement.csv", improvements_csv(found)))

@@ -140,7 +140,14 @@ def improvements(summaries: list["Summary"]) -> list[Improvement]:
 
 
 def summarize(task: str, agent: str, runs: list[Run], final_fraction: float) -> Summary:
-    finals = np.array([final_value(r, final_fraction) for r in runs])
+    """The group's final values across seeds."""
+    return summarize_values(task, agent, runs, np.array([final_value(r, final_fraction) for r in runs]))
+
+
+def summarize_values(task: str, agent: str, runs: list[Run], values: np.ndarray) -> Summary:
+    """One value per run (a final value, an area under the curve) -> mean, std and, with 3+ seeds,
+    the IQM with its CI."""
+    finals = np.asarray(values, dtype=float)
     summary = Summary(
         task=task,
         agent=agent,

@@ -9,6 +9,7 @@ import math
 from pathlib import Path
 
 from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.report.efficiency import THRESHOLDS, TRAILING_EPISODES, Efficiency
 from sipp_pomdp.run.report.runs import Run
 from sipp_pomdp.run.report.stats import BOOTSTRAP_RESAMPLES, CONFIDENCE, Improvement, Summary, final_value
 
@@ -64,15 +65,16 @@ def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str
          "Live steps count env interactions only (replayed steps excluded)."])
 
 
-def improvements_markdown(found: list[Improvement]) -> str:
+def improvements_markdown(found: list[Improvement], title: str = "Probability of improvement",
+                          compared: str = "ends higher") -> str:
     """One line per task and pair: P(sipp_replay > ppo) = p [low, high]."""
     if not found:
         return ""
-    lines = ["", "Probability of improvement:", ""]
+    lines = ["", f"{title}:", ""]
     for imp in found:
         lines.append(f"- {imp.task}: {imp.label} = {imp.probability:.2f} [{imp.low:.2f}, {imp.high:.2f}] "
                      f"({imp.agent}: {imp.runs[0]} runs, {imp.baseline}: {imp.runs[1]} runs)")
-    lines += ["", "The chance that a random run of the first agent ends higher than a random run of the second "
+    lines += ["", f"The chance that a random run of the first agent {compared} than a random run of the second "
               f"(ties count half), with a {CONFIDENCE:.0%} stratified-bootstrap CI over runs (rliable, "
               f"{BOOTSTRAP_RESAMPLES} resamples)."]
     return "\n".join(lines) + "\n"
@@ -108,6 +110,44 @@ def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: flo
         for runs in groups.values()
         for r in runs
     ]
+    return csv_text(header, rows)
+
+
+def _reached(steps: int | None) -> str:
+    return "–" if steps is None else format_steps(steps)
+
+
+def efficiency_table_markdown(found: list[Efficiency]) -> str:
+    """Per group: the AUC across seeds, and each run's live steps to the success thresholds."""
+    rows = []
+    for e in found:
+        s, d = e.auc, _digits(e.auc.metric)
+        iqm = "–" if s.iqm is None else f"{s.iqm:.{d}f} [{s.iqm_low:.{d}f}, {s.iqm_high:.{d}f}]"
+        to = [", ".join(_reached(r.get(t)) for r in e.reached) if e.reached[0] else "–" for t in THRESHOLDS]
+        rows.append([s.task, s.agent, s.metric, len(s.finals), ", ".join(format_steps(x) for x in s.last_steps),
+                     f"{format_steps(e.window[0])}-{format_steps(e.window[1])}", fmt(s.mean, d), fmt(s.std, d),
+                     iqm, *to])
+    return markdown_table(
+        ["task", "agent", "metric", "seeds", "live steps per run", "AUC window", "AUC mean", "std", "IQM [95% CI]",
+         *(f"live steps to {t:g}" for t in THRESHOLDS)], rows,
+        ["AUC = area under the learning curve: the mean of the metric over the AUC window of live steps "
+         "(trapezoid rule on the logged rows, unsmoothed); the window is the same for every run of a task, from "
+         "its latest first scored row to its earliest last one. std, IQM and CI across seeds as in final.md. "
+         "Live steps to a success rate, per run in the order of the live-steps column: the first logged row at "
+         f"which the success rate over the trailing rows holding at least {TRAILING_EPISODES} finished episodes "
+         "reached it (– never)."])
+
+
+def efficiency_table_csv(found: list[Efficiency]) -> str:
+    """One row per run: its AUC, the window, and the live steps to each threshold (empty: never)."""
+    header = ["task", "agent", "seed", "metric", "auc", "auc_window_low", "auc_window_high", "last_live_step",
+              *(f"live_steps_to_{t:g}" for t in THRESHOLDS)]
+    rows = []
+    for e in found:
+        for i, (auc, seed, last) in enumerate(zip(e.auc.finals, e.auc.seeds, e.auc.last_steps)):
+            to = [("" if e.reached[i].get(t) is None else e.reached[i][t]) if e.reached[i] else "" for t in THRESHOLDS]
+            rows.append([e.auc.task, e.auc.agent, seed, e.auc.metric, repr(float(auc)), repr(e.window[0]),
+                         repr(e.window[1]), last, *to])
     return csv_text(header, rows)
 
 
