@@ -50,13 +50,19 @@ def markdown_table(header: list[str], rows: list[list], notes: list[str]) -> str
     return "\n".join(lines) + "\n"
 
 
+def _iqm_cell(s: Summary, digits: int) -> str:
+    """'iqm [low, high]', or '–' below 3 seeds."""
+    if s.iqm is None:
+        return "–"
+    return f"{s.iqm:.{digits}f} [{s.iqm_low:.{digits}f}, {s.iqm_high:.{digits}f}]"
+
+
 def final_table_markdown(summaries: list[Summary], final_fraction: float) -> str:
     rows = []
     for s in summaries:
         d = _digits(s.metric)
-        iqm = "–" if s.iqm is None else f"{s.iqm:.{d}f} [{s.iqm_low:.{d}f}, {s.iqm_high:.{d}f}]"
         rows.append([s.task, s.agent, s.metric, len(s.finals), ", ".join(format_steps(x) for x in s.last_steps),
-                     fmt(s.mean, d), fmt(s.std, d), iqm])
+                     fmt(s.mean, d), fmt(s.std, d), _iqm_cell(s, d)])
     return markdown_table(
         ["task", "agent", "metric", "seeds", "live steps per run", "final mean", "std", "IQM [95% CI]"], rows,
         [f"Final = episode-weighted mean of the metric over each run's last {final_fraction:.0%} of live steps. "
@@ -122,11 +128,10 @@ def efficiency_table_markdown(found: list[Efficiency]) -> str:
     rows = []
     for e in found:
         s, d = e.auc, _digits(e.auc.metric)
-        iqm = "–" if s.iqm is None else f"{s.iqm:.{d}f} [{s.iqm_low:.{d}f}, {s.iqm_high:.{d}f}]"
         to = [", ".join(_reached(r.get(t)) for r in e.reached) if e.reached[0] else "–" for t in THRESHOLDS]
         rows.append([s.task, s.agent, s.metric, len(s.finals), ", ".join(format_steps(x) for x in s.last_steps),
                      f"{format_steps(e.window[0])}-{format_steps(e.window[1])}", fmt(s.mean, d), fmt(s.std, d),
-                     iqm, *to])
+                     _iqm_cell(s, d), *to])
     return markdown_table(
         ["task", "agent", "metric", "seeds", "live steps per run", "AUC window", "AUC mean", "std", "IQM [95% CI]",
          *(f"live steps to {t:g}" for t in THRESHOLDS)], rows,
