@@ -351,6 +351,8 @@ def test_sample_efficiency_separates_agents_that_tie_at_the_ceiling(tmp_path, ca
             assert int(row["live_steps_to_0.9"]) == start + 4000
     text = (out / "efficiency.md").read_text()
     assert "goal_occluded_tunnel: P(sipp_replay > ppo) = 1.00 [1.00, 1.00]" in text
+    (faster,) = read_csv(out / "efficiency_improvement.csv")
+    assert faster["label"] == "P(sipp_replay > ppo)" and float(faster["probability"]) == 1.0
     assert "| 22k, 27k, 32k | 24k, 29k, 34k |" in text
 
 

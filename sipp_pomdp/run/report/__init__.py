@@ -34,11 +34,12 @@ How the numbers are made, so a reader can check them:
   each arena task, every agent with 3 or more runs there: the fraction of its
   runs whose final value exceeds tau, with 95% bootstrap bands
   (``profiles.png/.svg``); a panel names the agents it leaves out for too few runs.
-- **Sample efficiency** (``efficiency.md``, ``efficiency.csv``; module ``efficiency``): per run
-  the area under its learning curve over a window of live steps common to the task's runs, and
-  the live steps at which its success rate over the trailing 50 episodes first reached 0.5 and
-  0.9; across seeds the AUC's mean, std and IQM, and the probability of improvement on it. On a
-  task every agent learns, the final values tie at the ceiling while these still differ.
+- **Sample efficiency** (``efficiency.md``, ``efficiency.csv``, ``efficiency_improvement.csv``;
+  module ``efficiency``): per run the area under its learning curve over a window of live steps
+  common to the task's runs, and the live steps at which its success rate over the trailing 50
+  episodes first reached 0.5 and 0.9; across seeds the AUC's mean, std and IQM, and the
+  probability of improvement on it. On a task every agent learns, the final values tie at the
+  ceiling while these still differ.
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures
   quoted from the paper, and one learning-curve plot per game, with frames
   (live steps x 4, the frame-skip) on the x-axis.

@@ -19,8 +19,8 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
                 grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
     """Curves (curves.png/.svg), tables (final.md, final.csv, runs.csv), sample efficiency
     (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
-    final.md, improvement.csv, and on the AUC in efficiency.md) and performance profiles
-    (profiles.png/.svg) in `out`."""
+    final.md, improvement.csv, and on the AUC in efficiency.md, efficiency_improvement.csv) and
+    performance profiles (profiles.png/.svg) in `out`."""
     out = Path(out)
     runs = load_runs(run_dirs)
     groups = group_runs(runs)
@@ -41,6 +41,8 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     ]
     if found:
         outputs.append(("improvement.csv", improvements_csv(found)))
+    if faster:
+        outputs.append(("efficiency_improvement.csv", improvements_csv(faster)))
     replay = diagnostics_tables(runs)  # REPLAY's own numbers, for the runs that have it
     if replay is not None:
         outputs += [("replay.md", replay[0]), ("replay.csv", replay[1])]
