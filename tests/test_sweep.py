@@ -139,10 +139,11 @@ def test_a_sweep_killed_halfway_finishes_when_run_again(tmp_path):
     _assert_finished(out)
 
 
-def _kill_the_ray_worker_of_a_run_once_it_logs(out: Path, killed: list) -> None:
-    """SIGKILL the Ray worker (the parent of a `train` process) once that run has a metrics row."""
-    deadline = time.monotonic() + 300
-    while time.monotonic() < deadline:
+def _kill_the_ray_worker_of_a_run_once_it_logs(out: Path, killed: list, sweep_over) -> None:
+    """SIGKILL the Ray worker (the parent of a `train` process) once that run has a metrics row;
+    it watches until the sweep is over, not for a fixed time: on a loaded machine Ray's workers
+    took over 5 minutes to log their first row."""
+    while not sweep_over.is_set():
         for name in RUNS:
             if not ((out / name / "metrics.csv").is_file() and _live_steps(out / name)):
                 continue
@@ -169,12 +170,15 @@ def test_ray_sweep_runs_the_grid_on_a_local_ray_and_retries_a_dead_worker(tmp_pa
     grid = _grid(tmp_path)
     out = tmp_path / "out"
     killed: list[str] = []
-    killer = threading.Thread(target=_kill_the_ray_worker_of_a_run_once_it_logs, args=(out, killed), daemon=True)
+    sweep_over = threading.Event()
+    killer = threading.Thread(target=_kill_the_ray_worker_of_a_run_once_it_logs, args=(out, killed, sweep_over),
+                              daemon=True)
     ray.init(num_cpus=2, include_dashboard=False, object_store_memory=10**8, log_to_driver=False)
     try:
         killer.start()
         assert main(["sweep", str(grid), "--backend", "ray", "--refresh", "1"]) == 0
     finally:
+        sweep_over.set()
         ray.shutdown()
     killer.join(timeout=5)
     _assert_finished(out)
