@@ -150,7 +150,7 @@ def efficiency_table_csv(found: list[Efficiency]) -> str:
     rows = []
     for e in found:
         for i, (auc, seed, last) in enumerate(zip(e.auc.finals, e.auc.seeds, e.auc.last_steps)):
-            to = [("" if e.reached[i].get(t) is None else e.reached[i][t]) if e.reached[i] else "" for t in THRESHOLDS]
+            to = ["" if e.reached[i].get(t) is None else e.reached[i][t] for t in THRESHOLDS]
             rows.append([e.auc.task, e.auc.agent, seed, e.auc.metric, repr(float(auc)), repr(e.window[0]),
                          repr(e.window[1]), last, *to])
     return csv_text(header, rows)
