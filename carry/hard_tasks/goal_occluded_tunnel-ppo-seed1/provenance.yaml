@@ -10,3 +10,18 @@ starts:
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
   time: 2026-12-24T04:38:27+0000
+- live_steps: 422912
+  iteration: 413
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T07:12:53+0000
+- live_steps: 477184
+  iteration: 466
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T07:59:34+0000
+- live_steps: 623616
+  iteration: 609
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T08:49:32+0000
