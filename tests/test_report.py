@@ -356,6 +356,30 @@ def test_sample_efficiency_separates_agents_that_tie_at_the_ceiling(tmp_path, ca
     assert "| 22k, 27k, 32k | 24k, 29k, 34k |" in text
 
 
+def test_zoom_plots_the_early_steps_where_agents_part_and_leaves_the_tables_alone(tmp_path, capsys):
+    """Agents that end alike at 1M but learn at 20k and 60k: --zoom 100000 also draws the curves over
+    the first 100k live steps only, with every grid point inside them; the tables are those of a
+    report without it."""
+    steps = np.arange(1, 1001) * 1000
+    for agent, start in {"sipp_replay": 20_000, "ppo": 60_000}.items():
+        make_run(tmp_path / "runs", agent, "goal_occluded_tunnel", agent, 0, steps,
+                 [float(s >= start) for s in steps], episodes=[10] * len(steps))
+    runs = [report.load_run(d) for d in sorted((tmp_path / "runs").iterdir())]
+    grid = report.step_grid(runs, 200, until=100_000)
+    assert len(grid) == 200 and grid[0] == 1000 and grid[-1] == 100_000
+    assert report.step_grid(runs, 200, until=5e6)[-1] == 1e6  # no farther than the runs went
+    plain, zoomed = tmp_path / "plain", tmp_path / "zoomed"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(plain)]) == 0
+    assert main(["report", str(tmp_path / "runs"), "--out", str(zoomed), "--zoom", "100000"]) == 0
+    assert (zoomed / "curves_to_100k.png").stat().st_size > 0 and (zoomed / "curves_to_100k.svg").exists()
+    assert not (plain / "curves_to_100k.png").exists()
+    for name in ("final.md", "final.csv", "efficiency.md", "efficiency.csv"):
+        assert (zoomed / name).read_text() == (plain / name).read_text().replace(str(plain), str(zoomed))
+    capsys.readouterr()
+    assert main(["report", str(tmp_path / "runs"), "--out", str(zoomed), "--zoom", "0"]) == 2
+    assert "--zoom takes a positive number" in capsys.readouterr().err
+
+
 def test_auc_is_taken_over_the_live_steps_every_run_of_the_task_reached(tmp_path):
     """A run that went further is cut to the shortest run's reach: its success after 10k does not
     count, so an agent cannot win on AUC by having run longer."""

@@ -21,6 +21,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="points of the common live-step grid per task (default 200)")
     parser.add_argument("--final-fraction", type=float, default=0.1,
                         help="final performance = mean over each run's last fraction of live steps (default 0.1)")
+    parser.add_argument("--zoom", type=float, default=None, metavar="STEPS",
+                        help="also plot the curves up to STEPS live steps only (curves_to_<STEPS>.png/.svg), "
+                             "for agents that end alike and part on the way; the tables are unchanged")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -33,9 +36,15 @@ def run(args: argparse.Namespace) -> int:
     if not 0 < args.final_fraction <= 1:
         print("report: --final-fraction must be in (0, 1]", file=sys.stderr)
         return 2
-    make = make_atari_report if args.atari else make_report
+    if args.zoom is not None and (args.atari or not args.zoom > 0):
+        print("report: --zoom takes a positive number of live steps, and arena runs only", file=sys.stderr)
+        return 2
     try:
-        written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
+        if args.atari:
+            written = make_atari_report(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
+        else:
+            written = make_report(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction,
+                                  args.zoom)
     except ReportError as exc:
         print(f"report: {exc}", file=sys.stderr)
         return 2

@@ -12,12 +12,13 @@ from sipp_pomdp.run.report.runs import group_runs, load_runs
 from sipp_pomdp.run.report.stats import improvements, summarize
 from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table_markdown, final_table_csv,
                                           final_table_markdown, improvements_csv, improvements_markdown,
-                                          runs_table_csv, trained_with_markdown, write_texts)
+                                          format_steps, runs_table_csv, trained_with_markdown, write_texts)
 
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
-                grid_points: int = 200, final_fraction: float = 0.1) -> list[Path]:
-    """Curves (curves.png/.svg), tables (final.md, final.csv, runs.csv), sample efficiency
+                grid_points: int = 200, final_fraction: float = 0.1, zoom: float | None = None) -> list[Path]:
+    """Curves (curves.png/.svg, and with ``zoom`` curves_to_<zoom>.png/.svg over the live steps up
+    to it: only the plot is cut, not the tables), tables (final.md, final.csv, runs.csv), sample efficiency
     (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
     final.md, improvement.csv, and on the AUC in efficiency.md, efficiency_improvement.csv) and
     performance profiles (profiles.png/.svg) in `out`."""
@@ -29,6 +30,9 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     efficiency = efficiencies(groups)
     faster = improvements([e.auc for e in efficiency])
     written = plot_curves(groups, out / "curves", smooth_window, grid_points)
+    if zoom is not None:
+        written += plot_curves(groups, out / f"curves_to_{format_steps(zoom)}", smooth_window, grid_points,
+                               until=zoom)
     written += plot_performance_profiles(summaries, out / "profiles")
     outputs = [
         ("final.md", final_table_markdown(summaries, final_fraction) + improvements_markdown(found)

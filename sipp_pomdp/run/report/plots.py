@@ -72,8 +72,11 @@ def plot_curves(
     x_scale: float = 1.0,
     x_label: str = "live env steps",
     labels: dict[str, str] | None = None,
+    until: float | None = None,
 ) -> list[Path]:
-    """One panel per task, agents overlaid, mean +- std across seeds; writes PNG and SVG."""
+    """One panel per task, agents overlaid, mean +- std across seeds; writes PNG and SVG.
+    ``until``: draw only the live steps up to it (all the grid's points inside them), to show
+    where agents that end alike part on the way there."""
     plt = _paper_style()
     tasks = list(dict.fromkeys(task for task, _ in groups))
     agents = list(dict.fromkeys(agent for _, agent in groups))
@@ -86,7 +89,7 @@ def plot_curves(
         ax.set_visible(False)
     for ax, task in zip(axes.flat, tasks):
         task_runs = [r for (t, _), runs in groups.items() if t == task for r in runs]
-        grid = step_grid(task_runs, grid_points)
+        grid = step_grid(task_runs, grid_points, until)
         metric = task_runs[0].metric
         for (t, agent), runs in groups.items():
             if t != task:

@@ -205,10 +205,13 @@ def smooth(values: np.ndarray, window: int) -> np.ndarray:
     return (csum[idx] - csum[start]) / (idx - start)
 
 
-def step_grid(runs: list[Run], points: int) -> np.ndarray:
-    """Evenly spaced live steps from the earliest first step to the latest last step."""
+def step_grid(runs: list[Run], points: int, until: float | None = None) -> np.ndarray:
+    """Evenly spaced live steps from the earliest first step to the latest last step (or to
+    ``until``, where the runs went further)."""
     first = min(float(r.steps[0]) for r in runs)
     last = max(float(r.steps[-1]) for r in runs)
+    if until is not None:
+        last = min(last, float(until))
     if last <= first:
         return np.array([first])
     return np.linspace(first, last, points)
