@@ -374,7 +374,7 @@ def test_zoom_plots_the_early_steps_where_agents_part_and_leaves_the_tables_alon
     assert (zoomed / "curves_to_100k.png").stat().st_size > 0 and (zoomed / "curves_to_100k.svg").exists()
     assert not (plain / "curves_to_100k.png").exists()
     for name in ("final.md", "final.csv", "efficiency.md", "efficiency.csv"):
-        assert (zoomed / name).read_text() == (plain / name).read_text().replace(str(plain), str(zoomed))
+        assert (zoomed / name).read_text() == (plain / name).read_text()
     capsys.readouterr()
     assert main(["report", str(tmp_path / "runs"), "--out", str(zoomed), "--zoom", "0"]) == 2
     assert "--zoom takes a positive number" in capsys.readouterr().err

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from pathlib import Path
 
@@ -39,12 +40,9 @@ def run(args: argparse.Namespace) -> int:
     if args.zoom is not None and (args.atari or not args.zoom > 0):
         print("report: --zoom takes a positive number of live steps, and arena runs only", file=sys.stderr)
         return 2
+    make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom)
     try:
-        if args.atari:
-            written = make_atari_report(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
-        else:
-            written = make_report(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction,
-                                  args.zoom)
+        written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
     except ReportError as exc:
         print(f"report: {exc}", file=sys.stderr)
         return 2
