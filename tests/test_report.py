@@ -301,6 +301,19 @@ def test_report_says_which_code_and_replay_rules_trained_each_group(tmp_path):
     assert rows["whole"]["replay"] == "draw=episode, ties=newest" and rows["whole"]["commits"]
 
 
+def test_runs_csv_names_runs_inside_the_report_folder_relative_to_it(tmp_path):
+    """A report kept with its runs (docs/results/hard_tasks/ holds runs/ and the report) must not
+    record the machine it was made on: runs.csv names those runs from the report's folder, and runs
+    elsewhere by their absolute path."""
+    steps = [500, 1000]
+    kept = tmp_path / "results"
+    make_run(kept / "runs", "inside", "goal", "ppo", 0, steps, [0.5, 1.0])
+    outside = make_run(tmp_path / "elsewhere", "outside", "goal", "ppo", 1, steps, [0.5, 1.0])
+    assert main(["report", str(kept / "runs"), str(outside), "--out", str(kept)]) == 0
+    rows = {r["seed"]: r["run_dir"] for r in read_csv(kept / "runs.csv")}
+    assert rows == {"0": "runs/inside", "1": str(outside.resolve())}
+
+
 def test_replay_diagnostics_show_whole_replays_and_the_buffer_over_time(tmp_path):
     """replay.md / replay.csv: when the buffer first held an episode, the replay share, the reward
     per completed replay (a replay cut before its rewarding step would pull it below 1), and the

@@ -87,5 +87,5 @@ def make_atari_report(run_dirs: list[str | Path], out: str | Path, smooth_window
     return written + write_texts(out, [
         ("atari.md", atari_table_markdown(summaries, final_fraction)),
         ("atari.csv", atari_table_csv(summaries, final_fraction)),
-        ("runs.csv", runs_table_csv(groups, final_fraction)),
+        ("runs.csv", runs_table_csv(groups, final_fraction, out)),
     ])

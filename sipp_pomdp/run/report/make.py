@@ -38,7 +38,7 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
         ("final.md", final_table_markdown(summaries, final_fraction) + improvements_markdown(found)
          + trained_with_markdown(groups)),
         ("final.csv", final_table_csv(summaries, final_fraction)),
-        ("runs.csv", runs_table_csv(groups, final_fraction)),
+        ("runs.csv", runs_table_csv(groups, final_fraction, out)),
         ("efficiency.md", efficiency_table_markdown(efficiency)
          + improvements_markdown(faster, "Probability of improvement on the AUC", "has a larger AUC")),
         ("efficiency.csv", efficiency_table_csv(efficiency)),

@@ -108,10 +108,18 @@ def final_table_csv(summaries: list[Summary], final_fraction: float) -> str:
     return csv_text(header, rows)
 
 
-def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: float) -> str:
+def run_dir_as_seen_from(path: Path, out: Path) -> str:
+    """A run's folder for runs.csv: relative to the report's folder when it lies inside it (a report
+    kept with its runs, as in docs/results/, then reads the same on every machine), else absolute."""
+    path, out = Path(path).resolve(), Path(out).resolve()
+    return path.relative_to(out).as_posix() if path.is_relative_to(out) else str(path)
+
+
+def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: float, out: Path) -> str:
     header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir", "commits", "replay"]
     rows = [
-        [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step, str(r.path),
+        [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step,
+         run_dir_as_seen_from(r.path, out),
          ";".join(r.commits), r.replay]
         for runs in groups.values()
         for r in runs
