@@ -20,3 +20,8 @@ starts:
   commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
   dirty: false
   time: 2026-12-24T11:55:13+0000
+- live_steps: 565132
+  iteration: 775
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T14:46:18+0000
