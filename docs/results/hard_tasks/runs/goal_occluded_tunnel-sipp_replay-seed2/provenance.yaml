@@ -1,0 +1,7 @@
+# Which code trained this run: an entry per start and resume (report reads it)
+starts:
+- live_steps: 0
+  iteration: 0
+  commit: 5c1bcb67e1ce8ffd1602119cb724b4a13f8a3d83
+  dirty: false
+  time: 2026-12-24T15:24:17+0000
