@@ -413,3 +413,32 @@ def test_steps_to_success_takes_whole_rows_of_the_trailing_episodes(tmp_path):
     assert report.steps_to_success(run, 0.5) == 200
     assert report.steps_to_success(run, 0.9) == 300
     assert report.steps_to_success(run, 0.9, episodes=90) is None  # all 90 hold a third of failures
+
+
+def test_curve_legends_sit_under_their_panels_and_cover_no_curve(tmp_path):
+    """Curves that cross mid-panel, where matplotlib's loc="best" had put the legend across them (the
+    hard tasks' curves_to_300k.png): each panel's legend lies outside every panel, in rows of two
+    and of one panel alike."""
+    from sipp_pomdp.run.report.plots import curves_figure
+
+    steps = np.arange(1, 101) * 1000
+    curves = {"ppo": np.linspace(0.4, 1.0, 100), "sipp_replay": np.linspace(0.0, 1.0, 100) ** 2,
+              "sil_ppo": np.clip(np.linspace(-0.5, 1.5, 100), 0, 1)}
+    for task in ("goal_occluded_tunnel", "goal_on_wall", "goal", "goal_tunnel", "goal_behind_wall", "t6"):
+        for agent, values in curves.items():
+            make_run(tmp_path / "runs", f"{task}-{agent}", task, agent, 0, steps, values)
+    runs = [report.load_run(d) for d in sorted((tmp_path / "runs").iterdir())]
+    for tasks in (2, 6):  # one row; two rows (five panels a row)
+        kept = sorted({r.task for r in runs})[:tasks]
+        groups = {(r.task, r.agent): [r] for r in runs if r.task in kept}
+        plt, fig = curves_figure(groups)
+        fig.tight_layout()  # as the report lays it out before saving
+        fig.canvas.draw()
+        panels = [ax for ax in fig.axes if ax.get_visible()]
+        assert len(panels) == tasks
+        for ax in panels:
+            legend = ax.get_legend().get_window_extent()
+            assert sorted(t.get_text() for t in ax.get_legend().get_texts()) == sorted(f"{a} (n=1)" for a in curves)
+            assert not any(legend.overlaps(other.get_window_extent()) for other in panels)
+            assert legend.y1 < ax.get_window_extent().y0  # under its own panel
+        plt.close(fig)

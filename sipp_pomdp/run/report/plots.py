@@ -64,19 +64,25 @@ def _step_formatter():
     return FuncFormatter(lambda x, _pos: format_steps(x) if x else "0")
 
 
-def plot_curves(
+def plot_curves(groups: dict[tuple[str, str], list[Run]], out_stem: Path, smooth_window: int = 1,
+                grid_points: int = 200, **options) -> list[Path]:
+    """The learning curves of ``curves_figure`` written as ``out_stem``.png and .svg -> the files."""
+    plt, fig = curves_figure(groups, smooth_window, grid_points, **options)
+    return _save(plt, fig, out_stem)
+
+
+def curves_figure(
     groups: dict[tuple[str, str], list[Run]],
-    out_stem: Path,
     smooth_window: int = 1,
     grid_points: int = 200,
     x_scale: float = 1.0,
     x_label: str = "live env steps",
     labels: dict[str, str] | None = None,
     until: float | None = None,
-) -> list[Path]:
-    """One panel per task, agents overlaid, mean +- std across seeds; writes PNG and SVG.
-    ``until``: draw only the live steps up to it (all the grid's points inside them), to show
-    where agents that end alike part on the way there."""
+):
+    """One panel per task, agents overlaid, mean +- std across seeds, each panel's legend under
+    it -> (pyplot, figure). ``until``: draw only the live steps up to it (all the grid's points
+    inside them), to show where agents that end alike part on the way there."""
     plt = _paper_style()
     tasks = list(dict.fromkeys(task for task, _ in groups))
     agents = list(dict.fromkeys(agent for _, agent in groups))
@@ -84,7 +90,8 @@ def plot_curves(
     labels = labels or {}
     ncols = min(len(tasks), 5)
     nrows = math.ceil(len(tasks) / ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(2.8 * ncols, 2.4 * nrows), squeeze=False)
+    legend_height = 0.5 + 0.17 * len(agents)  # inches under each row for its panels' legends
+    fig, axes = plt.subplots(nrows, ncols, figsize=(2.8 * ncols, (2.4 + legend_height) * nrows), squeeze=False)
     for ax in axes.flat[len(tasks):]:
         ax.set_visible(False)
     for ax, task in zip(axes.flat, tasks):
@@ -110,8 +117,9 @@ def plot_curves(
             ax.set_ylabel("success rate")
         else:
             ax.set_ylabel("score")
-        ax.legend(loc="best", frameon=False)
-    return _save(plt, fig, out_stem)
+        # under the axis, not on it: "best" still put it across the curves where they cross
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), frameon=False)
+    return plt, fig
 
 
 def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path]:
