@@ -417,8 +417,8 @@ def test_steps_to_success_takes_whole_rows_of_the_trailing_episodes(tmp_path):
 
 def test_curve_legends_sit_under_their_panels_and_cover_no_curve(tmp_path):
     """Curves that cross mid-panel, where matplotlib's loc="best" had put the legend across them (the
-    hard tasks' curves_to_300k.png): each panel's legend lies outside every panel, in rows of two
-    and of one panel alike."""
+    hard tasks' curves_to_300k.png): each panel's legend lies under its own panel and outside every
+    panel, in a figure of one row (two panels) and of two rows (five panels and one)."""
     from sipp_pomdp.run.report.plots import curves_figure
 
     steps = np.arange(1, 101) * 1000
