@@ -78,7 +78,8 @@ class PPOConfig(Section):
     """PPO from pixels; "paper" marks the SIPP paper's values for the Animal-AI tasks
     ("Match or Replay", Chaudhary, Behera, Mondal; listed in ARENAS.md)."""
 
-    LEGACY: ClassVar[dict] = {"memory": "none"}  # runs from before ppo.memory were feed-forward
+    # runs from before ppo.memory were feed-forward; from before ppo.dual_clip, single-clipped
+    LEGACY: ClassVar[dict] = {"memory": "none", "dual_clip": None}
 
     n_steps: int = 128
     """steps per slot per rollout; batch = n_steps x num_envs (ours: CleanRL's Atari value)"""
@@ -98,6 +99,11 @@ class PPOConfig(Section):
     """minibatches per pass (paper)"""
     clip: float = 0.15
     """policy probability-ratio clip (paper)"""
+    dual_clip: float | None = None
+    """c of dual-clip PPO (Ye et al. 2020, arXiv:1912.09729, eq. 4; DI-engine's ``ppo_dual_clip``): a
+    negative-advantage sample's ratio counts at most c, so a sample the policy has made very likely
+    stops pushing (its log-ratio is capped at 20 before the exp, so that it cannot overflow); null =
+    PPO's single clip. REPLAY's stale Gaussian actions need it (docs/state_based.md)"""
     value_clip: float | None = 0.15
     """how far the extrinsic value may move from its collection-time estimate; null = no clip (paper);
     the intrinsic value loss is never clipped (CleanRL)"""
@@ -122,7 +128,8 @@ class ReplayConfig(Section):
 
     # Runs from before replay.draw used the episode draw, and the buffer that kept the newer of two
     # equal returns; runs that have draw but not ties (commits caf62e5..f8bbfa1) kept the shorter.
-    LEGACY: ClassVar[dict] = {"draw": "episode", "ties": "newest"}
+    # Runs from before replay.action stored the sampled (unclipped) action.
+    LEGACY: ClassVar[dict] = {"draw": "episode", "ties": "newest", "action": "sampled"}
 
     @classmethod
     def from_dict(cls, values: dict, where: str | None = None):
@@ -147,6 +154,10 @@ class ReplayConfig(Section):
     """an episode must have a return above this to be stored (paper)"""
     logp: str = "current"
     """log-probabilities of replayed actions: current (network, SIPP) or zero (PPO+D's p=1)"""
+    action: str = "sampled"
+    """the action a stored episode keeps for a continuous policy: sampled (the unclipped Gaussian sample
+    the rollout scores, SB3's) or env (the one the env executed, clipped to the bounds; the replay then
+    steps the same and its log-probability is of what was done). The same for a discrete policy"""
 
 
 @dataclass(frozen=True)

@@ -76,10 +76,14 @@ def clipped_value_loss(new_values: torch.Tensor, old_values: torch.Tensor, retur
     return 0.5 * torch.max(unclipped, clipped).mean()
 
 
+#: the log-ratio cap under dual clip (exp(20) = 4.9e8, far past any c, far below float32's 3.4e38)
+DUAL_CLIP_MAX_LOG_RATIO = 20.0
+
+
 def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.Tensor, entropy: torch.Tensor,
              new_values: torch.Tensor, old_values: torch.Tensor, returns: torch.Tensor, *,
              clip: float, value_clip: float | None, vf_coef: float, ent_coef: float,
-             norm_adv: bool, new_values_int: torch.Tensor | None = None,
+             norm_adv: bool, dual_clip: float | None = None, new_values_int: torch.Tensor | None = None,
              returns_int: torch.Tensor | None = None,
              stats_mask: torch.Tensor | None = None) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """The clipped surrogate objective as one loss to minimise:
@@ -89,12 +93,22 @@ def ppo_loss(new_logp: torch.Tensor, old_logp: torch.Tensor, advantages: torch.T
     (given ``new_values_int`` and ``returns_int``) is the plain squared error,
     as in CleanRL's ppo_rnd_envpool.py (``int_v_loss``). ``stats_mask`` limits approx_kl and
     clip_fraction to those samples (PPO+D's replayed steps have an old log-probability of 0, so
-    their ratio says nothing of how far the policy moved)."""
+    their ratio says nothing of how far the policy moved).
+
+    ``dual_clip`` c (Ye et al. 2020, eq. 4): for a negative advantage the objective is at least c x A, so
+    a sample whose ratio has grown past c gives no gradient. Its log-ratio is capped at
+    ``DUAL_CLIP_MAX_LOG_RATIO`` first: an exp past float32's range makes inf x 0 = NaN in the backward
+    pass even where the branch is not taken (beyond the cap the gradient is 0 in every branch anyway)."""
     if norm_adv:
         advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8)
     log_ratio = new_logp - old_logp
+    if dual_clip is not None:
+        log_ratio = log_ratio.clamp(max=DUAL_CLIP_MAX_LOG_RATIO)
     ratio = log_ratio.exp()
-    policy_loss = torch.max(-advantages * ratio, -advantages * ratio.clamp(1 - clip, 1 + clip)).mean()
+    surrogate = torch.max(-advantages * ratio, -advantages * ratio.clamp(1 - clip, 1 + clip))
+    if dual_clip is not None:  # -max(min(rA, clip(r)A), cA) = min(surrogate, -cA) where A < 0
+        surrogate = torch.where(advantages < 0, torch.min(surrogate, -dual_clip * advantages), surrogate)
+    policy_loss = surrogate.mean()
     value_loss = clipped_value_loss(new_values, old_values, returns, value_clip)
     entropy_mean = entropy.mean()
     loss = policy_loss - ent_coef * entropy_mean + vf_coef * value_loss
@@ -192,7 +206,8 @@ class PPO:
                                       action_shape=self.head.action_shape, action_dtype=self.head.action_dtype)
 
         self.rng = np.random.default_rng(seed)  # replay decisions, RND's random warm-up actions, SIL's draws
-        self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng)
+        self.replay = (Replay(dataclasses.asdict(self.replay_cfg), self.num_envs, self.stack_size, self.rng,
+                              env_action=self.head.env_action)
                        if self.replay_cfg.enabled else None)
         self.sil = (SIL(self.sil_cfg, self.num_envs, self.stack_size, gamma=self.cfg.gamma,
                         reward_clip=self.cfg.reward_clip, ent_coef=self.cfg.ent_coef,
@@ -454,7 +469,7 @@ class PPO:
             new_logp, old_logp, advantages,
             entropy, new_values, old_values, returns,
             clip=cfg.clip, value_clip=cfg.value_clip, vf_coef=cfg.vf_coef,
-            ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv,
+            ent_coef=cfg.ent_coef, norm_adv=cfg.norm_adv, dual_clip=cfg.dual_clip,
             new_values_int=new_values_int,
             returns_int=batch["returns_int"][idx] if self.exploration is not None else None,
             stats_mask=live_only[idx] if live_only is not None else None)

@@ -51,11 +51,16 @@ class Replay(Part):
     """The imitation buffer, the slots' recorders and playbacks, and the draw.
 
     ``rng`` is the PPO's generator (shared, so that the draw consumes it
-    exactly as the episode draw always has)."""
+    exactly as the episode draw always has). ``env_action`` maps a sampled action to the one the env
+    executes (the head's); with ``replay.action: env`` that is what the buffer stores."""
 
-    def __init__(self, replay_cfg: dict, num_envs: int, stack_size: int, rng: np.random.Generator):
+    def __init__(self, replay_cfg: dict, num_envs: int, stack_size: int, rng: np.random.Generator,
+                 env_action=None):
         if replay_cfg["logp"] not in ("current", "zero"):
             raise ValueError(f"replay.logp must be 'current' or 'zero', got {replay_cfg['logp']!r}")
+        if replay_cfg.get("action", "sampled") not in ("sampled", "env"):
+            raise ValueError(f"replay.action must be 'sampled' or 'env', got {replay_cfg['action']!r}")
+        self.stored_action = env_action if replay_cfg.get("action") == "env" and env_action is not None else None
         self.prob = float(replay_cfg["prob"])
         self.zero_logp = replay_cfg["logp"] == "zero"  # PPO+D: replayed actions had probability 1
         self.stack_size = stack_size
@@ -146,6 +151,8 @@ class Replay(Part):
 
     def record(self, i: int, action: int, reward: float, next_obs: np.ndarray) -> None:
         """A live step of slot i; ``next_obs`` is the final observation when the episode ended."""
+        if self.stored_action is not None:  # replay.action: env, what the env executed
+            action = self.stored_action(action)
         self.recorders[i].step(action, reward, next_obs)
 
     def episode_ended(self, i: int, terminated: bool, reset_obs: np.ndarray, live_steps: int) -> None:

@@ -16,6 +16,7 @@ atari_rnd arena goal:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -31,6 +32,7 @@ atari_rnd arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -92,6 +94,7 @@ atari_rnd arena goal_tunnel:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -107,6 +110,7 @@ atari_rnd arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -168,6 +172,7 @@ atari_rnd arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -183,6 +188,7 @@ atari_rnd arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -244,6 +250,7 @@ atari_rnd atari Gravitar:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -259,6 +266,7 @@ atari_rnd atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -320,6 +328,7 @@ atari_rnd atari Pong:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -335,6 +344,7 @@ atari_rnd atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -398,6 +408,7 @@ atari_rnd gym Hopper-v4:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -413,6 +424,7 @@ atari_rnd gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -476,6 +488,7 @@ atari_rnd gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -491,6 +504,7 @@ atari_rnd gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -554,6 +568,7 @@ atari_rnd gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -569,6 +584,7 @@ atari_rnd gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -630,6 +646,7 @@ atari_rnd_sipp arena goal:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -645,6 +662,7 @@ atari_rnd_sipp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -706,6 +724,7 @@ atari_rnd_sipp arena goal_tunnel:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -721,6 +740,7 @@ atari_rnd_sipp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -782,6 +802,7 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -797,6 +818,7 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -858,6 +880,7 @@ atari_rnd_sipp atari Gravitar:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -873,6 +896,7 @@ atari_rnd_sipp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -934,6 +958,7 @@ atari_rnd_sipp atari Pong:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -949,6 +974,7 @@ atari_rnd_sipp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1012,6 +1038,7 @@ atari_rnd_sipp gym Hopper-v4:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -1027,6 +1054,7 @@ atari_rnd_sipp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1090,6 +1118,7 @@ atari_rnd_sipp gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -1105,6 +1134,7 @@ atari_rnd_sipp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1168,6 +1198,7 @@ atari_rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -1183,6 +1214,7 @@ atari_rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1250,6 +1282,7 @@ per_ppo_mlp arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1265,6 +1298,7 @@ per_ppo_mlp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1332,6 +1366,7 @@ per_ppo_mlp arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1347,6 +1382,7 @@ per_ppo_mlp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1414,6 +1450,7 @@ per_ppo_mlp arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1429,6 +1466,7 @@ per_ppo_mlp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1490,6 +1528,7 @@ per_ppo_mlp atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1505,6 +1544,7 @@ per_ppo_mlp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1566,6 +1606,7 @@ per_ppo_mlp atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1581,6 +1622,7 @@ per_ppo_mlp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1644,6 +1686,7 @@ per_ppo_mlp gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1659,6 +1702,7 @@ per_ppo_mlp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1722,6 +1766,7 @@ per_ppo_mlp gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1737,6 +1782,7 @@ per_ppo_mlp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1800,6 +1846,7 @@ per_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -1815,6 +1862,7 @@ per_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1882,6 +1930,7 @@ ppo arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -1897,6 +1946,7 @@ ppo arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1964,6 +2014,7 @@ ppo arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -1979,6 +2030,7 @@ ppo arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2046,6 +2098,7 @@ ppo arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2061,6 +2114,7 @@ ppo arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2122,6 +2176,7 @@ ppo atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2137,6 +2192,7 @@ ppo atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2198,6 +2254,7 @@ ppo atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2213,6 +2270,7 @@ ppo atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2276,6 +2334,7 @@ ppo gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2291,6 +2350,7 @@ ppo gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2354,6 +2414,7 @@ ppo gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2369,6 +2430,7 @@ ppo gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2432,6 +2494,7 @@ ppo gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2447,6 +2510,7 @@ ppo gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2514,6 +2578,7 @@ ppo_d arena goal:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2529,6 +2594,7 @@ ppo_d arena goal:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2596,6 +2662,7 @@ ppo_d arena goal_tunnel:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2611,6 +2678,7 @@ ppo_d arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2678,6 +2746,7 @@ ppo_d arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2693,6 +2762,7 @@ ppo_d arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2754,6 +2824,7 @@ ppo_d atari Gravitar:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2769,6 +2840,7 @@ ppo_d atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2830,6 +2902,7 @@ ppo_d atari Pong:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2845,6 +2918,7 @@ ppo_d atari Pong:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2908,6 +2982,7 @@ ppo_d gym Hopper-v4:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -2923,6 +2998,7 @@ ppo_d gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2986,6 +3062,7 @@ ppo_d gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3001,6 +3078,7 @@ ppo_d gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3064,6 +3142,7 @@ ppo_d gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 6
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3079,6 +3158,7 @@ ppo_d gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: zero
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3146,6 +3226,7 @@ ppo_gru arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3161,6 +3242,7 @@ ppo_gru arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3228,6 +3310,7 @@ ppo_gru arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3243,6 +3326,7 @@ ppo_gru arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3310,6 +3394,7 @@ ppo_gru arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3325,6 +3410,7 @@ ppo_gru arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3386,6 +3472,7 @@ ppo_gru atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3401,6 +3488,7 @@ ppo_gru atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3462,6 +3550,7 @@ ppo_gru atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3477,6 +3566,7 @@ ppo_gru atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3540,6 +3630,7 @@ ppo_gru gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3555,6 +3646,7 @@ ppo_gru gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3618,6 +3710,7 @@ ppo_gru gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3633,6 +3726,7 @@ ppo_gru gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3696,6 +3790,7 @@ ppo_gru gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -3711,6 +3806,7 @@ ppo_gru gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3778,6 +3874,7 @@ ppo_mlp arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -3793,6 +3890,7 @@ ppo_mlp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3860,6 +3958,7 @@ ppo_mlp arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -3875,6 +3974,7 @@ ppo_mlp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3942,6 +4042,7 @@ ppo_mlp arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -3957,6 +4058,7 @@ ppo_mlp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4018,6 +4120,7 @@ ppo_mlp atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -4033,6 +4136,7 @@ ppo_mlp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4094,6 +4198,7 @@ ppo_mlp atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -4109,6 +4214,7 @@ ppo_mlp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4172,6 +4278,7 @@ ppo_mlp gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -4187,6 +4294,7 @@ ppo_mlp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4250,6 +4358,7 @@ ppo_mlp gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -4265,6 +4374,7 @@ ppo_mlp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4328,6 +4438,7 @@ ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -4343,6 +4454,7 @@ ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4410,6 +4522,7 @@ rnd arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4425,6 +4538,7 @@ rnd arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4492,6 +4606,7 @@ rnd arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4507,6 +4622,7 @@ rnd arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4574,6 +4690,7 @@ rnd arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4589,6 +4706,7 @@ rnd arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4650,6 +4768,7 @@ rnd atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4665,6 +4784,7 @@ rnd atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4726,6 +4846,7 @@ rnd atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4741,6 +4862,7 @@ rnd atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4804,6 +4926,7 @@ rnd gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4819,6 +4942,7 @@ rnd gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4882,6 +5006,7 @@ rnd gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4897,6 +5022,7 @@ rnd gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4960,6 +5086,7 @@ rnd gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -4975,6 +5102,7 @@ rnd gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5042,6 +5170,7 @@ rnd_sipp arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5057,6 +5186,7 @@ rnd_sipp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5124,6 +5254,7 @@ rnd_sipp arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5139,6 +5270,7 @@ rnd_sipp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5206,6 +5338,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5221,6 +5354,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5282,6 +5416,7 @@ rnd_sipp atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5297,6 +5432,7 @@ rnd_sipp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5358,6 +5494,7 @@ rnd_sipp atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5373,6 +5510,7 @@ rnd_sipp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5436,6 +5574,7 @@ rnd_sipp gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5451,6 +5590,7 @@ rnd_sipp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5514,6 +5654,7 @@ rnd_sipp gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5529,6 +5670,7 @@ rnd_sipp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5592,6 +5734,7 @@ rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5607,6 +5750,7 @@ rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5674,6 +5818,7 @@ sil_ppo arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5689,6 +5834,7 @@ sil_ppo arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -5756,6 +5902,7 @@ sil_ppo arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5771,6 +5918,7 @@ sil_ppo arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -5838,6 +5986,7 @@ sil_ppo arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5853,6 +6002,7 @@ sil_ppo arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -5914,6 +6064,7 @@ sil_ppo atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -5929,6 +6080,7 @@ sil_ppo atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -5990,6 +6142,7 @@ sil_ppo atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -6005,6 +6158,7 @@ sil_ppo atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6068,6 +6222,7 @@ sil_ppo gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -6083,6 +6238,7 @@ sil_ppo gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6146,6 +6302,7 @@ sil_ppo gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -6161,6 +6318,7 @@ sil_ppo gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6224,6 +6382,7 @@ sil_ppo gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -6239,6 +6398,7 @@ sil_ppo gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6306,6 +6466,7 @@ sil_ppo_mlp arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6321,6 +6482,7 @@ sil_ppo_mlp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6388,6 +6550,7 @@ sil_ppo_mlp arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6403,6 +6566,7 @@ sil_ppo_mlp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6470,6 +6634,7 @@ sil_ppo_mlp arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6485,6 +6650,7 @@ sil_ppo_mlp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6546,6 +6712,7 @@ sil_ppo_mlp atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6561,6 +6728,7 @@ sil_ppo_mlp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6622,6 +6790,7 @@ sil_ppo_mlp atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6637,6 +6806,7 @@ sil_ppo_mlp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6700,6 +6870,7 @@ sil_ppo_mlp gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6715,6 +6886,7 @@ sil_ppo_mlp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6778,6 +6950,7 @@ sil_ppo_mlp gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6793,6 +6966,7 @@ sil_ppo_mlp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6856,6 +7030,7 @@ sil_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6871,6 +7046,7 @@ sil_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6938,6 +7114,7 @@ sipp_match arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -6953,6 +7130,7 @@ sipp_match arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7020,6 +7198,7 @@ sipp_match arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7035,6 +7214,7 @@ sipp_match arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7102,6 +7282,7 @@ sipp_match arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7117,6 +7298,7 @@ sipp_match arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7178,6 +7360,7 @@ sipp_match atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7193,6 +7376,7 @@ sipp_match atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7254,6 +7438,7 @@ sipp_match atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7269,6 +7454,7 @@ sipp_match atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7332,6 +7518,7 @@ sipp_match gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7347,6 +7534,7 @@ sipp_match gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7410,6 +7598,7 @@ sipp_match gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7425,6 +7614,7 @@ sipp_match gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7488,6 +7678,7 @@ sipp_match gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -7503,6 +7694,7 @@ sipp_match gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7570,6 +7762,7 @@ sipp_replay arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7585,6 +7778,7 @@ sipp_replay arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7652,6 +7846,7 @@ sipp_replay arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7667,6 +7862,7 @@ sipp_replay arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7734,6 +7930,7 @@ sipp_replay arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7749,6 +7946,7 @@ sipp_replay arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7810,6 +8008,7 @@ sipp_replay atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7825,6 +8024,7 @@ sipp_replay atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7886,6 +8086,7 @@ sipp_replay atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7901,6 +8102,7 @@ sipp_replay atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7964,6 +8166,7 @@ sipp_replay gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -7979,6 +8182,7 @@ sipp_replay gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8042,6 +8246,7 @@ sipp_replay gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8057,6 +8262,7 @@ sipp_replay gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8120,6 +8326,7 @@ sipp_replay gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8135,6 +8342,7 @@ sipp_replay gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8202,6 +8410,7 @@ sipp_replay_gru arena goal:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8217,6 +8426,7 @@ sipp_replay_gru arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8284,6 +8494,7 @@ sipp_replay_gru arena goal_tunnel:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8299,6 +8510,7 @@ sipp_replay_gru arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8366,6 +8578,7 @@ sipp_replay_gru arena my/goal_behind_wall.yaml:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8381,6 +8594,7 @@ sipp_replay_gru arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8442,6 +8656,7 @@ sipp_replay_gru atari Gravitar:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8457,6 +8672,7 @@ sipp_replay_gru atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8518,6 +8734,7 @@ sipp_replay_gru atari Pong:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8533,6 +8750,7 @@ sipp_replay_gru atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8596,6 +8814,7 @@ sipp_replay_gru gym Hopper-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8611,6 +8830,7 @@ sipp_replay_gru gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8674,6 +8894,7 @@ sipp_replay_gru gym InvertedPendulum-v4:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8689,6 +8910,7 @@ sipp_replay_gru gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8752,6 +8974,7 @@ sipp_replay_gru gym PointMaze_Medium_Diverse_G-v3:
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -8767,6 +8990,7 @@ sipp_replay_gru gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8834,6 +9058,7 @@ sipp_replay_mlp arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -8849,6 +9074,7 @@ sipp_replay_mlp arena goal:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8916,6 +9142,7 @@ sipp_replay_mlp arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -8931,6 +9158,7 @@ sipp_replay_mlp arena goal_tunnel:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8998,6 +9226,7 @@ sipp_replay_mlp arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9013,6 +9242,7 @@ sipp_replay_mlp arena my/goal_behind_wall.yaml:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9074,6 +9304,7 @@ sipp_replay_mlp atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9089,6 +9320,7 @@ sipp_replay_mlp atari Gravitar:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9150,6 +9382,7 @@ sipp_replay_mlp atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9165,6 +9398,7 @@ sipp_replay_mlp atari Pong:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9228,6 +9462,7 @@ sipp_replay_mlp gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9243,6 +9478,7 @@ sipp_replay_mlp gym Hopper-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9306,6 +9542,7 @@ sipp_replay_mlp gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9321,6 +9558,7 @@ sipp_replay_mlp gym InvertedPendulum-v4:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9384,6 +9622,7 @@ sipp_replay_mlp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
+      dual_clip: null
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9399,6 +9638,7 @@ sipp_replay_mlp gym PointMaze_Medium_Diverse_G-v3:
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9466,6 +9706,7 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: 0.15
       vf_coef: 0.1
       ent_coef: 0.02
@@ -9481,6 +9722,7 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9548,6 +9790,7 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       epochs: 4
       minibatches: 7
       clip: 0.15
+      dual_clip: null
       value_clip: null
       vf_coef: 0.1
       ent_coef: 0.02
@@ -9563,6 +9806,7 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -9624,6 +9868,7 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       epochs: 4
       minibatches: 4
       clip: 0.1
+      dual_clip: null
       value_clip: 0.1
       vf_coef: 0.5
       ent_coef: 0.001
@@ -9639,6 +9884,7 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       ties: newest
       threshold: 0.0
       logp: current
+      action: sampled
     rnd:
       enabled: true
       gamma_int: 0.99
