@@ -432,3 +432,35 @@ def test_until_a_rewarded_episode_replay_and_sil_train_exactly_as_ppo(agent):
         for key in ("live_steps", "loss", "policy_loss", "value_loss", "entropy", "approx_kl", "grad_norm"):
             assert a[key] == b[key], key
     assert all(torch.equal(p, q) for p, q in zip(base.model.parameters(), other.model.parameters()))
+
+
+def _policy_loss_and_grad(log_ratio: list[float], adv: list[float], dual_clip):
+    new_logp = torch.tensor(log_ratio, requires_grad=True)
+    loss, stats = ppo_loss(new_logp, torch.zeros(len(log_ratio)), torch.tensor(adv), torch.zeros(len(adv)),
+                           new_values=torch.zeros(len(adv)), old_values=torch.zeros(len(adv)),
+                           returns=torch.zeros(len(adv)), clip=0.2, value_clip=None, vf_coef=0.0, ent_coef=0.0,
+                           norm_adv=False, dual_clip=dual_clip)
+    loss.backward()
+    return stats["policy_loss"].item(), new_logp.grad
+
+
+def test_dual_clip_bounds_a_negative_advantage_sample_whose_ratio_grew_past_c():
+    """Ye et al. 2020, eq. 4: max(min(rA, clip(r)A), cA) for A < 0; A > 0 and ratios below c are PPO's."""
+    log_ratio = [float(np.log(5.0)), float(np.log(2.0)), float(np.log(5.0)), 0.0]
+    adv = [-1.0, -1.0, 1.0, -1.0]
+    single, g_single = _policy_loss_and_grad(log_ratio, adv, None)
+    dual, g_dual = _policy_loss_and_grad(log_ratio, adv, 3.0)
+    # per sample (loss = -objective): 5 -> 3 (dual), 2 -> 2, A > 0 at 5 -> -1.2 clipped, 1 -> 1
+    assert single == pytest.approx((5 + 2 - 1.2 + 1) / 4)
+    assert dual == pytest.approx((3 + 2 - 1.2 + 1) / 4)
+    assert g_dual[0] == 0 and g_single[0] != 0  # past c: no push
+    torch.testing.assert_close(g_dual[1:], g_single[1:])
+
+
+def test_dual_clip_keeps_an_overflowing_ratio_finite():
+    """REPLAY's stale Gaussian actions gave log-ratios past 88 (float32's exp overflows): the single clip
+    then gives inf x A and a NaN gradient; under dual clip the loss and gradient stay finite."""
+    _, g_single = _policy_loss_and_grad([100.0, 0.1], [-1.0, 1.0], None)
+    assert not torch.isfinite(g_single).all()
+    loss, g_dual = _policy_loss_and_grad([100.0, 0.1], [-1.0, 1.0], 3.0)
+    assert np.isfinite(loss) and torch.isfinite(g_dual).all() and g_dual[0] == 0

@@ -305,3 +305,19 @@ def test_a_mujoco_run_trains_resumes_evaluates_records_and_reports(tmp_path):
     result = cli("report", str(run_dir), "--out", str(tmp_path / "report"))
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "report" / "final.md").exists()
+
+
+def test_replay_action_env_stores_what_the_env_executed():
+    """replay.action: env keeps the clipped action, so the replay steps as the live episode did and its
+    log-probability is of the action done; the default keeps the unclipped sample (SB3's)."""
+    for mode, clipped in (("env", True), ("sampled", False)):
+        # one episode longer than the rollout (a goal out of reach), so the recorder holds all 64 steps
+        ppo = _ppo("sipp_replay_mlp", [f"replay.action={mode}"], goal=1e9, max_steps=1000)
+        ppo.start([3])
+        ppo.collect()
+        sampled = ppo.storage.actions[:, 0].numpy()
+        received = np.stack(ppo.envs.envs[0].unwrapped.received)
+        recorded = np.stack(ppo.replay.recorders[0].actions)
+        assert (np.abs(sampled) > 1).any()  # some samples were out of bounds, so the two differ
+        np.testing.assert_array_equal(recorded, received if clipped else sampled)
+        ppo.close()

@@ -129,7 +129,8 @@ class ReplayConfig(Section):
     # Runs from before replay.draw used the episode draw, and the buffer that kept the newer of two
     # equal returns; runs that have draw but not ties (commits caf62e5..f8bbfa1) kept the shorter.
     # Runs from before replay.action stored the sampled (unclipped) action.
-    LEGACY: ClassVar[dict] = {"draw": "episode", "ties": "newest", "action": "sampled"}
+    # Runs from before replay.seed_episodes started with an empty buffer.
+    LEGACY: ClassVar[dict] = {"draw": "episode", "ties": "newest", "action": "sampled", "seed_episodes": None}
 
     @classmethod
     def from_dict(cls, values: dict, where: str | None = None):
@@ -158,6 +159,10 @@ class ReplayConfig(Section):
     """the action a stored episode keeps for a continuous policy: sampled (the unclipped Gaussian sample
     the rollout scores, SB3's) or env (the one the env executed, clipped to the bounds; the replay then
     steps the same and its log-probability is of what was done). The same for a discrete policy"""
+    seed_episodes: str | None = None
+    """a file of recorded episodes (``sipp-pomdp demos``: a scripted controller's successes) put in the
+    buffer when training starts, ranked by return like any live episode, as PPO+D seeds its buffer with
+    demonstrations (sipp_pomdp.run.demos); null = the buffer starts empty (the paper)"""
 
 
 @dataclass(frozen=True)
@@ -344,6 +349,12 @@ def validate_agent(agent: dict, num_envs: int) -> None:
         raise ConfigError(f"ppo.memory must be none, gru or lstm, got {ppo['memory']!r}")
     if replay["logp"] not in ("current", "zero"):
         raise ConfigError(f"replay.logp must be 'current' or 'zero', got {replay['logp']!r}")
+    if replay.get("action", "sampled") not in ("sampled", "env"):
+        raise ConfigError(f"replay.action must be 'sampled' or 'env', got {replay['action']!r}")
+    if replay.get("seed_episodes") and not replay["enabled"]:
+        raise ConfigError("replay.seed_episodes needs replay.enabled: true (the episodes seed REPLAY's buffer)")
+    if ppo.get("dual_clip") is not None and not ppo["dual_clip"] > 1.0:
+        raise ConfigError(f"ppo.dual_clip must be above 1 (Ye et al. use 3) or null, got {ppo['dual_clip']}")
     if replay["buffer_size"] < 1:
         raise ConfigError(f"replay.buffer_size must be >= 1, got {replay['buffer_size']}")
     if not 0.0 < agent["rnd"]["update_proportion"] <= 1.0:

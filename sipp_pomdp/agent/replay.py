@@ -88,6 +88,10 @@ class Replay(Part):
         checkpoint (``load_state_dict``) stays in progress: the slot finishes it first."""
         self.recorders[i].start(obs)
 
+    def seed(self, episodes, live_steps: int = 0) -> int:
+        """Offer recorded episodes to the buffer before training (``replay.seed_episodes``) -> how many it kept."""
+        return sum(bool(self.buffer.add(e, live_steps)) for e in episodes)
+
     # ------------------------------------------------------------------ a replaying slot
 
     def replaying(self, i: int) -> bool:

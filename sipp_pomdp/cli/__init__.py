@@ -1,7 +1,7 @@
 """The `sipp-pomdp` command line: all of its argparse, and the glue from parsed arguments to
 library calls. The library modules take ordinary arguments and never see a Namespace.
 
-One module per command (arena, train, evaluate, record, report, sweep, bench), each with
+One module per command (arena, train, evaluate, record, demos, report, sweep, bench), each with
 ``add_arguments(parser)`` and ``run(args) -> int``. Building the parser imports the library
 modules the commands call, except those that import torch (run.train, bench.train,
 bench.atari): those are imported inside their command's ``run``, so `sipp-pomdp --help` and
@@ -15,7 +15,7 @@ import os
 import sys
 
 from sipp_pomdp.arena.config import ArenaFileError
-from sipp_pomdp.cli import arena, bench, evaluate, record, report, sweep, train
+from sipp_pomdp.cli import arena, bench, demos, evaluate, record, report, sweep, train
 from sipp_pomdp.files import UsageError, check_output_path  # noqa: F401 - the CLI's error helpers, re-exported
 
 # command name -> (module, one-line help)
@@ -24,6 +24,7 @@ COMMANDS = {
     "train": (train, "train an agent on a task, an arena file or an Atari game"),
     "evaluate": (evaluate, "success rate / score of a trained agent on fixed seeds"),
     "record": (record, "record MP4 videos of episodes, headless"),
+    "demos": (demos, "record a scripted controller's successes for REPLAY's buffer (replay.seed_episodes)"),
     "report": (report, "plots and tables from run directories"),
     "sweep": (sweep, "train a grid of tasks x agents x seeds, locally or on a Ray cluster"),
     "bench": (bench, "throughput benchmarks (env, train, atari, peers)"),

@@ -20,8 +20,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     env.add_argument("--task", help="one of the five SIPP tasks, e.g. goal, goal_tunnel")
     env.add_argument("--arena", metavar="FILE", help="an Animal-AI arena YAML file")
     env.add_argument("--atari", metavar="GAME", help="an Atari game, e.g. Gravitar")
-    env.add_argument("--gym", metavar="ID", help="any Gymnasium env with a uint8 image observation and Discrete "
-                     "actions, e.g. MiniWorld-Maze-v0 (module:Id imports module first); resized to 84x84, stacked 4")
+    env.add_argument("--gym", metavar="ID", help="a Gymnasium env: a uint8 image observation (resized to 84x84, "
+                     "stacked 4; e.g. MiniWorld-Maze-v0) with Discrete actions, or a vector or Dict one with Discrete "
+                     "or Box actions for the MLP presets (e.g. Hopper-v4 --agent ppo_mlp, "
+                     "PointMaze_Medium_Diverse_GR-v3); module:Id imports module first")
     parser.add_argument("--gym-kwargs", metavar="MAPPING", help="keyword arguments of gymnasium.make for --gym, "
                         "as YAML or JSON, e.g. '{max_episode_steps: 500}'")
     parser.add_argument("--agent", help=f"preset name in agents/ or a preset file (default {DEFAULT_AGENT})")

@@ -43,6 +43,7 @@ from sipp_pomdp.atari import rom_id
 from sipp_pomdp.envs import resolve_arena
 from sipp_pomdp.gym_pixels import UnsupportedEnv, check_gym_env
 from sipp_pomdp.run import provenance, rundir
+from sipp_pomdp.run.demos import describe, load_episodes
 from sipp_pomdp.run.config import config_diff, override_key, resolve_config, with_precision
 from sipp_pomdp.run.envs import EVAL_SEED_BASE, goal_cells, make_env_fns, training_seeds
 from sipp_pomdp.run.record import TrainingVideos
@@ -184,6 +185,8 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
     if progress:
         print(f"sipp-pomdp train: {run_dir.name}: precision {tcfg['precision']} ({why})", file=sys.stderr)
 
+    seed_file = config["agent"]["replay"].get("seed_episodes")  # REPLAY's recorded episodes (run/demos.py)
+    demos = load_episodes(seed_file, config["env"]) if seed_file and not resume else None  # checked first
     state, restart_in_place = rundir.start(run_dir, config, resume)  # before building anything
     if state is None:
         torch.manual_seed(config["seed"])
@@ -199,6 +202,11 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
     if state is not None:
         ppo.load_state_dict(state["ppo"])
         restarts, wall_time = state["restarts"] + 1, state["wall_time"]
+    if demos is not None and state is None:  # a fresh run's buffer starts with the recorded episodes (run/demos.py)
+        kept = ppo.replay.seed(demos)
+        if progress:
+            print(f"sipp-pomdp train: {run_dir.name}: the buffer starts with {kept} of {describe(demos)} "
+                  f"from {seed_file}", file=sys.stderr)
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
     provenance.record(run_dir, ppo.live_steps, ppo.iteration)
     goals = goal_cells(config["env"])  # None unless a Dict observation names a desired_goal (PointMaze)

@@ -33,6 +33,7 @@ atari_rnd arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -111,6 +112,7 @@ atari_rnd arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -189,6 +191,7 @@ atari_rnd arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -267,6 +270,7 @@ atari_rnd atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -345,6 +349,7 @@ atari_rnd atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -425,6 +430,7 @@ atari_rnd gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -505,6 +511,7 @@ atari_rnd gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -585,6 +592,7 @@ atari_rnd gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -663,6 +671,7 @@ atari_rnd_sipp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -741,6 +750,7 @@ atari_rnd_sipp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -819,6 +829,7 @@ atari_rnd_sipp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -897,6 +908,7 @@ atari_rnd_sipp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -975,6 +987,7 @@ atari_rnd_sipp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1055,6 +1068,7 @@ atari_rnd_sipp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1135,6 +1149,7 @@ atari_rnd_sipp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1215,6 +1230,7 @@ atari_rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -1299,6 +1315,7 @@ per_ppo_mlp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1383,6 +1400,7 @@ per_ppo_mlp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1467,6 +1485,7 @@ per_ppo_mlp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1545,6 +1564,7 @@ per_ppo_mlp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1623,6 +1643,7 @@ per_ppo_mlp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1703,6 +1724,7 @@ per_ppo_mlp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1783,6 +1805,7 @@ per_ppo_mlp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1863,6 +1886,7 @@ per_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -1947,6 +1971,7 @@ ppo arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2031,6 +2056,7 @@ ppo arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2115,6 +2141,7 @@ ppo arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2193,6 +2220,7 @@ ppo atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2271,6 +2299,7 @@ ppo atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2351,6 +2380,7 @@ ppo gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2431,6 +2461,7 @@ ppo gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2511,6 +2542,7 @@ ppo gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2595,6 +2627,7 @@ ppo_d arena goal:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2679,6 +2712,7 @@ ppo_d arena goal_tunnel:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2763,6 +2797,7 @@ ppo_d arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2841,6 +2876,7 @@ ppo_d atari Gravitar:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2919,6 +2955,7 @@ ppo_d atari Pong:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -2999,6 +3036,7 @@ ppo_d gym Hopper-v4:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3079,6 +3117,7 @@ ppo_d gym InvertedPendulum-v4:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3159,6 +3198,7 @@ ppo_d gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: zero
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3243,6 +3283,7 @@ ppo_gru arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3327,6 +3368,7 @@ ppo_gru arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3411,6 +3453,7 @@ ppo_gru arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3489,6 +3532,7 @@ ppo_gru atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3567,6 +3611,7 @@ ppo_gru atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3647,6 +3692,7 @@ ppo_gru gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3727,6 +3773,7 @@ ppo_gru gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3807,6 +3854,7 @@ ppo_gru gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3891,6 +3939,7 @@ ppo_mlp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -3975,6 +4024,7 @@ ppo_mlp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4059,6 +4109,7 @@ ppo_mlp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4137,6 +4188,7 @@ ppo_mlp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4215,6 +4267,7 @@ ppo_mlp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4295,6 +4348,7 @@ ppo_mlp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4375,6 +4429,7 @@ ppo_mlp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4455,6 +4510,7 @@ ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -4539,6 +4595,7 @@ rnd arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4623,6 +4680,7 @@ rnd arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4707,6 +4765,7 @@ rnd arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4785,6 +4844,7 @@ rnd atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4863,6 +4923,7 @@ rnd atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -4943,6 +5004,7 @@ rnd gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5023,6 +5085,7 @@ rnd gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5103,6 +5166,7 @@ rnd gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5187,6 +5251,7 @@ rnd_sipp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5271,6 +5336,7 @@ rnd_sipp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5355,6 +5421,7 @@ rnd_sipp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5433,6 +5500,7 @@ rnd_sipp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5511,6 +5579,7 @@ rnd_sipp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5591,6 +5660,7 @@ rnd_sipp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5671,6 +5741,7 @@ rnd_sipp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5751,6 +5822,7 @@ rnd_sipp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -5835,6 +5907,7 @@ sil_ppo arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -5919,6 +5992,7 @@ sil_ppo arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6003,6 +6077,7 @@ sil_ppo arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6081,6 +6156,7 @@ sil_ppo atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6159,6 +6235,7 @@ sil_ppo atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6239,6 +6316,7 @@ sil_ppo gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6319,6 +6397,7 @@ sil_ppo gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6399,6 +6478,7 @@ sil_ppo gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6483,6 +6563,7 @@ sil_ppo_mlp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6567,6 +6648,7 @@ sil_ppo_mlp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6651,6 +6733,7 @@ sil_ppo_mlp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6729,6 +6812,7 @@ sil_ppo_mlp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6807,6 +6891,7 @@ sil_ppo_mlp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6887,6 +6972,7 @@ sil_ppo_mlp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -6967,6 +7053,7 @@ sil_ppo_mlp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7047,6 +7134,7 @@ sil_ppo_mlp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7131,6 +7219,7 @@ sipp_match arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7215,6 +7304,7 @@ sipp_match arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7299,6 +7389,7 @@ sipp_match arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7377,6 +7468,7 @@ sipp_match atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7455,6 +7547,7 @@ sipp_match atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7535,6 +7628,7 @@ sipp_match gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7615,6 +7709,7 @@ sipp_match gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7695,6 +7790,7 @@ sipp_match gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7779,6 +7875,7 @@ sipp_replay arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7863,6 +7960,7 @@ sipp_replay arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -7947,6 +8045,7 @@ sipp_replay arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8025,6 +8124,7 @@ sipp_replay atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8103,6 +8203,7 @@ sipp_replay atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8183,6 +8284,7 @@ sipp_replay gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8263,6 +8365,7 @@ sipp_replay gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8343,6 +8446,7 @@ sipp_replay gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8427,6 +8531,7 @@ sipp_replay_gru arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8511,6 +8616,7 @@ sipp_replay_gru arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8595,6 +8701,7 @@ sipp_replay_gru arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8673,6 +8780,7 @@ sipp_replay_gru atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8751,6 +8859,7 @@ sipp_replay_gru atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8831,6 +8940,7 @@ sipp_replay_gru gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8911,6 +9021,7 @@ sipp_replay_gru gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -8991,6 +9102,7 @@ sipp_replay_gru gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9075,6 +9187,7 @@ sipp_replay_mlp arena goal:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9159,6 +9272,7 @@ sipp_replay_mlp arena goal_tunnel:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9243,6 +9357,7 @@ sipp_replay_mlp arena my/goal_behind_wall.yaml:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9321,6 +9436,7 @@ sipp_replay_mlp atari Gravitar:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9399,6 +9515,7 @@ sipp_replay_mlp atari Pong:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9479,6 +9596,7 @@ sipp_replay_mlp gym Hopper-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9559,6 +9677,7 @@ sipp_replay_mlp gym InvertedPendulum-v4:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9639,6 +9758,7 @@ sipp_replay_mlp gym PointMaze_Medium_Diverse_G-v3:
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9723,6 +9843,7 @@ ppo arena goal seed=3 steps=1000 num_envs=2 ppo.lr=3e-4 replay.prob=0.9 env.max_
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: false
       gamma_int: 0.99
@@ -9807,6 +9928,7 @@ rnd_sipp arena goal_tunnel seed=1 steps=None num_envs=4 rnd.int_coef=0.5 ppo.val
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
@@ -9885,6 +10007,7 @@ atari_rnd atari Pong seed=2 steps=5000 num_envs=None ppo.reward_clip=2 replay.dr
       threshold: 0.0
       logp: current
       action: sampled
+      seed_episodes: null
     rnd:
       enabled: true
       gamma_int: 0.99
