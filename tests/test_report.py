@@ -133,6 +133,21 @@ def test_smoothing_is_a_trailing_moving_average():
     np.testing.assert_allclose(report.smooth(np.array([4.0, 2.0]), 1), [4.0, 2.0])
 
 
+def test_curve_windows_weigh_rows_by_episodes_and_draw_nothing_from_too_few():
+    """Issue 49: the first rows of a run hold the first episodes to finish, the short successes; a
+    point needs as many finished episodes as the window is long, and each row counts by its episodes."""
+    values = np.array([1.0, 1.0, 0.0, 0.0, 0.5])
+    episodes = np.array([1, 1, 4, 4, 2])
+    smoothed = report.smooth(values, 3, episodes, min_weight=3)
+    assert np.isnan(smoothed[:2]).all()  # 1 and 2 episodes: not drawn
+    np.testing.assert_allclose(smoothed[2:], [2 / 6, 1 / 9, 1 / 10])  # (1+1+0)/6, (1+0+0)/9, (0+0+1)/10
+    run = report.Run(path=Path("r"), env_kind="arena", task="goal", agent="ppo", seed=0, metric="success_rate",
+                     steps=np.array([10.0, 20, 30, 40, 50]), values=values, weights=episodes.astype(float),
+                     last_step=50)
+    curve = report.interpolate_on_grid(run, np.array([10.0, 25, 30, 50]), 3)
+    assert np.isnan(curve[:2]).all() and curve[2] == pytest.approx(2 / 6) and curve[3] == pytest.approx(0.1)
+
+
 def test_atari_report_sits_beside_the_quoted_paper_scores(tmp_path):
     steps = [10_000, 20_000, 30_000, 40_000]
     for seed, final in enumerate([100.0, 300.0]):
@@ -442,3 +457,22 @@ def test_curve_legends_sit_under_their_panels_and_cover_no_curve(tmp_path):
             assert not any(legend.overlaps(other.get_window_extent()) for other in panels)
             assert legend.y1 < ax.get_window_extent().y0  # under its own panel
         plt.close(fig)
+
+
+def test_trained_with_flags_a_group_whose_runs_differ_in_precision(tmp_path):
+    """train.precision: auto gave bf16 on one CPU kind and fp32 on another within one grid (issue 49)."""
+    steps = [1000, 2000]
+    for seed, precision in ((0, "fp32"), (1, "bf16"), (2, "bf16")):
+        run = make_run(tmp_path / "runs", f"r{seed}", "goal", "sipp_replay", seed, steps, [0.5, 1.0])
+        config = yaml.safe_load((run / "config.yaml").read_text())
+        config["train"] = {**(config.get("train") or {}), "precision": precision}
+        (run / "config.yaml").write_text(yaml.safe_dump(config))
+    make_run(tmp_path / "runs", "base", "goal", "ppo", 0, steps, [0.5, 1.0])
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    md = (out / "final.md").read_text()
+    line = next(x for x in md.splitlines() if x.startswith("- goal / sipp_replay:"))
+    assert line.endswith("precision bf16, fp32 **(mixed precision: bf16 seeds 1, 2; fp32 seed 0)**")
+    assert "mixed precision" not in next(x for x in md.splitlines() if x.startswith("- goal / ppo:"))
+    rows = {r["run_dir"].split("/")[-1]: r for r in read_csv(out / "runs.csv")}
+    assert rows["r1"]["precision"] == "bf16" and rows["r0"]["precision"] == "fp32"

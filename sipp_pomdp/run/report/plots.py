@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from sipp_pomdp.files import atomic_path
-from sipp_pomdp.run.report.runs import Run, aligned_curves, step_grid, task_rank
+from sipp_pomdp.run.report.runs import CURVE_RULE, Run, aligned_curves, step_grid, task_rank
 from sipp_pomdp.run.report.stats import Summary, seeded_numpy
 from sipp_pomdp.run.report.tables import format_steps
 
@@ -119,7 +119,15 @@ def curves_figure(
             ax.set_ylabel("score")
         # under the axis, not on it: "best" still put it across the curves where they cross
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), frameon=False)
+    fig.text(0.5, 0.0, curve_caption(smooth_window), ha="center", va="top", fontsize=7, wrap=True)
     return plt, fig
+
+
+def curve_caption(smooth_window: int) -> str:
+    """The smoothing rule the curves were drawn with, stated under the figure."""
+    if smooth_window <= 1:
+        return "Each point is one logged interval: the mean over the episodes that finished in it."
+    return CURVE_RULE.format(window=smooth_window)
 
 
 def plot_performance_profiles(summaries: list[Summary], stem: Path) -> list[Path]:

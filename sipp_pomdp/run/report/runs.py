@@ -40,6 +40,7 @@ class Run:
     last_step: int  # last logged live step, whatever the metric
     commits: tuple[str, ...] = ()  # the code that trained it (provenance.yaml), oldest first
     replay: str = "off"  # REPLAY's rules as trained: "off", or "draw=..., ties=..."
+    precision: str = "unknown"  # train.precision as trained: fp32 or bf16 (a run records auto resolved)
 
 
 # --------------------------------------------------------------------------- reading runs
@@ -145,6 +146,7 @@ def load_run(path: str | Path) -> Run:
         last_step=int(np.nanmax(all_steps)),
         commits=tuple(provenance.read_commits(path)),
         replay=replay_rules(agent),
+        precision=str((config.get("train") or {}).get("precision", "unknown")),
     )
 
 
@@ -195,14 +197,28 @@ def task_rank(task: str) -> tuple[int, str]:
 # --------------------------------------------------------------------------- aligning curves
 
 
-def smooth(values: np.ndarray, window: int) -> np.ndarray:
-    """Trailing moving average over the last `window` values (window 1 = unchanged)."""
+def smooth(values: np.ndarray, window: int, weights: np.ndarray | None = None,
+           min_weight: float = 0.0) -> np.ndarray:
+    """Trailing moving average over the last `window` values (window 1 = unchanged). With
+    ``weights`` (the episodes each row's value is the mean of), each window's mean weighs its rows
+    by their episodes, and is NaN where the window holds fewer than ``min_weight`` of them."""
     if window <= 1 or len(values) == 0:
         return values.astype(float)
-    csum = np.cumsum(np.insert(values.astype(float), 0, 0.0))
+    w = np.ones(len(values)) if weights is None else weights.astype(float)
+    weighted = np.cumsum(np.insert(values.astype(float) * w, 0, 0.0))
+    total = np.cumsum(np.insert(w, 0, 0.0))
     idx = np.arange(1, len(values) + 1)
     start = np.maximum(idx - window, 0)
-    return (csum[idx] - csum[start]) / (idx - start)
+    in_window = total[idx] - total[start]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = (weighted[idx] - weighted[start]) / in_window
+    return np.where((in_window >= min_weight) & (in_window > 0), mean, np.nan)
+
+
+#: the rule under every curve figure (curves_figure's caption; issue 49)
+CURVE_RULE = ("Each point is the mean over the last {window} logged intervals, each weighted by the episodes "
+              "that finished in it; no point is drawn where those intervals hold fewer than {window} finished "
+              "episodes (the first episodes to finish are the short ones, mostly successes).")
 
 
 def step_grid(runs: list[Run], points: int, until: float | None = None) -> np.ndarray:
@@ -218,10 +234,15 @@ def step_grid(runs: list[Run], points: int, until: float | None = None) -> np.nd
 
 
 def interpolate_on_grid(run: Run, grid: np.ndarray, smooth_window: int = 1) -> np.ndarray:
-    """The run's curve on the grid, NaN outside its own logged range (no extrapolation)."""
-    values = smooth(run.values, smooth_window)
-    out = np.interp(grid, run.steps, values)
-    out[(grid < run.steps[0]) | (grid > run.steps[-1])] = np.nan
+    """The run's curve on the grid, smoothed by episode-weighted windows (``smooth``, CURVE_RULE),
+    NaN outside the range of its drawn points (no extrapolation)."""
+    values = smooth(run.values, smooth_window, run.weights, min_weight=smooth_window if smooth_window > 1 else 0)
+    drawn = np.isfinite(values)
+    if not drawn.any():
+        return np.full(len(grid), np.nan)
+    steps, values = run.steps[drawn], values[drawn]
+    out = np.interp(grid, steps, values)
+    out[(grid < steps[0]) | (grid > steps[-1])] = np.nan
     return out
 
 

@@ -116,11 +116,12 @@ def run_dir_as_seen_from(path: Path, out: Path) -> str:
 
 
 def runs_table_csv(groups: dict[tuple[str, str], list[Run]], final_fraction: float, out: Path) -> str:
-    header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir", "commits", "replay"]
+    header = ["task", "agent", "seed", "metric", "final", "last_live_step", "run_dir", "commits", "replay",
+              "precision"]
     rows = [
         [r.task, r.agent, r.seed, r.metric, repr(final_value(r, final_fraction)), r.last_step,
          run_dir_as_seen_from(r.path, out),
-         ";".join(r.commits), r.replay]
+         ";".join(r.commits), r.replay, r.precision]
         for runs in groups.values()
         for r in runs
     ]
@@ -169,14 +170,21 @@ def csv_num(x: float | None) -> str:
 
 
 def trained_with_markdown(groups: dict[tuple[str, str], list[Run]]) -> str:
-    """Per group: the commits and REPLAY rules it was trained with, so that a table cannot
-    silently mix the cut-episode REPLAY (draw=segment) with the whole one."""
+    """Per group: the commits, REPLAY rules and precision it was trained with, so that a table cannot
+    silently mix the cut-episode REPLAY (draw=segment) with the whole one, or bf16 runs with fp32 ones
+    (train.precision: auto gives bf16 on a CPU with AVX-512-BF16, fp32 elsewhere)."""
     lines = ["", "Trained with:", ""]
     for (task, agent), runs in groups.items():
         commits = list(dict.fromkeys(c for r in runs for c in r.commits)) or ["unknown (no provenance.yaml)"]
         rules = sorted({r.replay for r in runs})
         mixed = " **(mixed REPLAY rules)**" if len(rules) > 1 else ""
-        lines.append(f"- {task} / {agent}: commit {', '.join(commits)}; replay {'; '.join(rules)}{mixed}")
+        precisions = sorted({r.precision for r in runs})
+        mixed_precision = (" **(mixed precision: " + "; ".join(
+            f"{p} seed{'s' if sum(r.precision == p for r in runs) > 1 else ''} "
+            + ", ".join(str(r.seed) for r in runs if r.precision == p) for p in precisions) + ")**"
+            if len(precisions) > 1 else "")
+        lines.append(f"- {task} / {agent}: commit {', '.join(commits)}; replay {'; '.join(rules)}{mixed}; "
+                     f"precision {', '.join(precisions)}{mixed_precision}")
     return "\n".join(lines) + "\n"
 
 
