@@ -10,6 +10,7 @@ agents: [ppo, sipp_replay]
 seeds: [0, 1, 2]
 budget: 300000
 set:
+  train.precision: fp32     # one precision per grid (issue 49): auto gives bf16 on AVX-512-BF16 CPUs only
   train.checkpoint_every: 20000
 num_envs: 8               # the presets' value
 out: runs/goal_replay

@@ -13,6 +13,7 @@ budget:
   goal_on_wall: 1000000
   goal_occluded_tunnel: 1000000
 set:
+  train.precision: fp32     # one precision per grid (issue 49): auto gives bf16 on AVX-512-BF16 CPUs only
   train.checkpoint_every: 20000
 num_envs: 8
 out: runs/hard_tasks

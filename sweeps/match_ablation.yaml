@@ -8,5 +8,6 @@ agents: [sipp_match]
 seeds: [0, 1, 2]
 budget: 1000000
 set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
   match.prob: [0.1, 0.2, 0.3, 0.5, 1.0]
 out: runs/match_ablation

@@ -8,5 +8,6 @@ agents: [sipp_match]
 seeds: [0, 1, 2]
 budget: 1000000
 set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
   match.weighting: [rank]
 out: runs/match_weighting

@@ -8,4 +8,6 @@ gym: [Hopper-v4, HalfCheetah-v4]
 agents: [ppo_mlp]
 seeds: [0, 1, 2]
 budget: 1000000
+set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
 out: runs/mujoco_ppo

@@ -14,5 +14,7 @@ budget:                   # live env steps per run: the x-axes of the paper's Fi
   goal_tunnel: 1000000
   goal_occluded_tunnel: 2000000
   goal_on_wall: 1000000
+set:
+  train.precision: fp32     # one precision per grid (issue 49): auto gives bf16 on AVX-512-BF16 CPUs only
 num_envs: 8               # the presets' value
 out: runs/paper_arenas

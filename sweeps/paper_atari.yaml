@@ -8,5 +8,7 @@ atari: [Gravitar, Venture, Solaris]
 agents: [atari_rnd, atari_rnd_sipp]
 seeds: [0, 1, 2]
 budget: 500000000         # live agent steps = 2 billion frames at frame-skip 4 (paper)
+set:
+  train.precision: fp32     # one precision per grid (issue 49): auto gives bf16 on AVX-512-BF16 CPUs only
 num_envs: 128             # the presets' value (CleanRL)
 out: runs/paper_atari

@@ -14,4 +14,6 @@ budget:
   Walker2d-v4: 1000000
   Ant-v4: 1000000
   InvertedDoublePendulum-v4: 300000
+set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
 out: runs/paper_mujoco

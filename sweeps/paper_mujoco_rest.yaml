@@ -12,4 +12,6 @@ budget:
   Humanoid-v4: 1000000
   HumanoidStandup-v4: 1000000
   Pusher-v5: 1000000
+set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
 out: runs/paper_mujoco_rest

@@ -12,4 +12,6 @@ gym: [PointMaze_Open_Diverse_G-v3, PointMaze_Open_Diverse_GR-v3, PointMaze_Mediu
 agents: [ppo_mlp, sipp_replay_mlp, sil_ppo_mlp, per_ppo_mlp, sipp_match]
 seeds: [0, 1, 2]
 budget: 1000000
+set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
 out: runs/paper_pointmaze

@@ -7,5 +7,6 @@ agents: [sipp_replay_mlp]
 seeds: [0, 1, 2]
 budget: 1000000
 set:
+  train.precision: fp32     # one precision per grid (issue 49); the MLP presets' value too
   replay.prob: [0.1, 0.3, 0.5]
 out: runs/pointmaze_epsilon

@@ -429,3 +429,15 @@ def test_torch_threads_follow_omp_num_threads_where_lower(monkeypatch):
     assert auto_threads() == 1
     monkeypatch.setenv("OMP_NUM_THREADS", "999")
     assert auto_threads() == cores
+
+
+def test_every_grid_that_compares_agents_trains_them_in_one_precision():
+    """Issue 49: train.precision auto gave bf16 on one CPU kind and fp32 on the others within one grid."""
+    from sipp_pomdp.run.sweep.grid import sweeps_dir
+
+    for path in sorted(sweeps_dir().glob("*.yaml")):
+        cells = load_grid(path)
+        if len({c.agent for c in cells}) < 2:
+            continue
+        precisions = {c.config["train"]["precision"] for c in cells}
+        assert precisions == {"fp32"}, f"{path.name}: {precisions}"
