@@ -476,3 +476,11 @@ def test_trained_with_flags_a_group_whose_runs_differ_in_precision(tmp_path):
     assert "mixed precision" not in next(x for x in md.splitlines() if x.startswith("- goal / ppo:"))
     rows = {r["run_dir"].split("/")[-1]: r for r in read_csv(out / "runs.csv")}
     assert rows["r1"]["precision"] == "bf16" and rows["r0"]["precision"] == "fp32"
+
+
+def test_a_panel_short_of_figure_9s_axis_says_how_far_it_got():
+    from sipp_pomdp.run.report.plots import panel_title
+
+    assert panel_title("goal_occluded_tunnel", 1_000_960) == "goal occluded tunnel\n(1M of the paper's 2M)"
+    assert panel_title("goal_on_wall", 1_000_960) == "goal on wall"  # at the paper's 1M
+    assert panel_title("Hopper-v4", 10) == "Hopper-v4"

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from sipp_pomdp.files import atomic_path
-from sipp_pomdp.run.report.runs import CURVE_RULE, Run, aligned_curves, step_grid, task_rank
+from sipp_pomdp.run.report.runs import CURVE_RULE, PAPER_BUDGETS, Run, aligned_curves, step_grid, task_rank
 from sipp_pomdp.run.report.stats import Summary, seeded_numpy
 from sipp_pomdp.run.report.tables import format_steps
 
@@ -109,7 +109,7 @@ def curves_figure(
             label = f"{labels.get(agent, agent)} (n={len(runs)})"
             ax.plot(x, mean, color=colors[agent], label=label)
             ax.fill_between(x, low, high, color=colors[agent], alpha=0.2, linewidth=0)
-        ax.set_title(task.replace("_", " "))
+        ax.set_title(panel_title(task, max(r.last_step for r in task_runs), until))
         ax.set_xlabel(x_label)
         ax.xaxis.set_major_formatter(_step_formatter())
         if metric == "success_rate":
@@ -121,6 +121,16 @@ def curves_figure(
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), frameon=False)
     fig.text(0.5, 0.0, curve_caption(smooth_window), ha="center", va="top", fontsize=7, wrap=True)
     return plt, fig
+
+
+def panel_title(task: str, last_step: int, until: float | None = None) -> str:
+    """The task's name; for one of the paper's arena tasks whose runs stop short of Figure 9's
+    x-axis, with how far they got, e.g. 'goal occluded tunnel (1M of the paper's 2M)'."""
+    title = task.replace("_", " ")
+    paper = PAPER_BUDGETS.get(task)
+    if until is None and paper is not None and last_step < 0.98 * paper:
+        title += f"\n({format_steps(round(last_step, -4))} of the paper's {format_steps(paper)})"
+    return title
 
 
 def curve_caption(smooth_window: int) -> str:

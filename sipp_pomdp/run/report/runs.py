@@ -20,6 +20,10 @@ from sipp_pomdp.run.config import ENV_KINDS
 
 # Order of the paper's five tasks; other envs follow alphabetically.
 TASK_ORDER = ["goal", "goal_behind_wall", "goal_tunnel", "goal_occluded_tunnel", "goal_on_wall"]
+# The x-axes of the paper's Figure 9, in live steps (sweeps/paper_arenas.yaml): a panel whose runs
+# stop short of its task's says so in its title.
+PAPER_BUDGETS = {"goal": 300_000, "goal_behind_wall": 1_000_000, "goal_tunnel": 1_000_000,
+                 "goal_occluded_tunnel": 2_000_000, "goal_on_wall": 1_000_000}
 
 
 class ReportError(ValueError):
