@@ -383,7 +383,8 @@ class PPO:
         episode = {"return": float(self.episode_return[i]), "length": int(self.episode_length[i]),
                    "success": bool(info["success"]) if "success" in info else None,
                    "success_at_end": info.get("success_at_end"),  # a state env's last-step flag (gym_state.py)
-                   "passed": info.get("passed"), "arena_index": info.get("arena_index")}
+                   "passed": info.get("passed"), "arena_index": info.get("arena_index"),
+                   "highest": info.get("highest"), "closest_to_goal": info.get("closest_to_goal")}  # run/envs.py
         self.episodes += 1
         self.episode_return[i] = 0.0
         self.episode_length[i] = 0

@@ -22,6 +22,7 @@ from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.envs import FRAME_STACK
 from sipp_pomdp.envs import make_env as make_arena_env
 from sipp_pomdp.gym_pixels import make_gym_env
+from sipp_pomdp.run.approach import Approach, tracks_approach
 from sipp_pomdp.run.config import ENV_KINDS
 
 EVAL_SEED_BASE = 2**31
@@ -47,12 +48,33 @@ def make_env(env_config: dict, render_mode: str | None = None):
     kind, name = env_config["kind"], env_config["name"]
     check_kind(kind)
     if kind == "arena":
-        env = make_arena_env(name, render_mode=render_mode, **arena_kwargs(env_config))
+        env = EpisodeApproach(make_arena_env(name, render_mode=render_mode, **arena_kwargs(env_config)))
         return gym.wrappers.FrameStackObservation(env, env_config.get("frame_stack") or FRAME_STACK,
                                                   padding_type="reset")
     if kind == "gym":
         return make_gym_env(name, env_config.get("kwargs"), env_config.get("frame_stack") or FRAME_STACK, render_mode)
     return make_atari_env(name)
+
+
+class EpisodeApproach(gym.Wrapper):
+    """How near each arena episode came to its goal, in the info of its last step: ``highest`` (the
+    agent base's greatest height) and ``closest_to_goal`` (its least distance to a good goal's base),
+    as evaluate's Approach measures them, so that training's metrics.csv shows a policy that climbs
+    or nears the goal without reaching it (goal on wall, issue 50)."""
+
+    def reset(self, **kwargs):
+        obs, info = self.env.reset(**kwargs)
+        self.approach = Approach(info) if tracks_approach(info) else None
+        return obs, info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        if self.approach is not None:
+            self.approach.update(info)
+            if terminated or truncated:
+                result = self.approach.result()
+                info = {**info, "highest": result["highest"], "closest_to_goal": result["closest_to_goal"]}
+        return obs, reward, terminated, truncated, info
 
 
 def make_env_fn(env_config: dict, render_mode: str | None = None) -> Callable:

@@ -27,6 +27,7 @@ from tqdm import tqdm
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.files import atomic_write
+from sipp_pomdp.run.approach import Approach, tracks_approach
 from sipp_pomdp.run.envs import evaluation_seeds, make_env_fns
 
 Z95 = 1.959963984540054
@@ -87,36 +88,6 @@ def random_atari_policy(game: str) -> RandomPolicy:
 
 GOAL_LEVEL_TOLERANCE = 0.25  # arena units below the goal's base that still count as at its height
 RAISED_GOAL = 0.5  # a goal whose base is this far above the floor is raised (on a wall, a platform)
-
-
-class Approach:
-    """How near one arena episode came to its goal, from the env's ``info`` at each step.
-
-    ``closest_to_goal``: the least distance (arena units, x, y and z) between the agent's base and
-    the nearest good goal's base over the steps where a goal was left (an eaten goal has no
-    position). ``highest``: the greatest height of the agent's base above the floor, to compare
-    with ``goal_height``, the goal's base at the episode's start.
-    """
-
-    def __init__(self, info: dict):
-        self.closest = math.inf
-        self.highest = -math.inf
-        self.goal_height = float(info["goal_pos"][1])
-        self.update(info)
-
-    def update(self, info: dict) -> None:
-        agent, goal = info["agent_pos"], info["goal_pos"]
-        self.highest = max(self.highest, float(agent[1]))
-        if not np.isnan(goal).any():
-            self.closest = min(self.closest, float(np.linalg.norm(np.asarray(agent) - np.asarray(goal))))
-
-    def result(self) -> dict:
-        return {"closest_to_goal": self.closest if math.isfinite(self.closest) else None,
-                "highest": self.highest, "goal_height": self.goal_height}
-
-
-def _tracks_approach(info: dict) -> bool:
-    return "agent_pos" in info and "goal_pos" in info and not np.isnan(info["goal_pos"]).any()
 
 
 def run_competition(policy, env_config: dict, files, episodes: int | None = None, num_envs: int = 8,
@@ -193,7 +164,7 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
         slot_episode[i] = next_episode
         if next_episode < episodes:
             obs[i], info = envs[i].reset(seed=seeds[next_episode])
-            approach[i] = Approach(info) if _tracks_approach(info) else None
+            approach[i] = Approach(info) if tracks_approach(info) else None
             rngs[i] = np.random.default_rng(seeds[next_episode])
             returns[i], lengths[i] = 0.0, 0
         next_episode += 1

@@ -35,6 +35,9 @@ BASE_COLUMNS = [
 #: the column that keys metrics.csv's rows: a rollout whose every slot replays adds no live steps,
 #: so two rows may share live_steps, never an iteration
 KEY_COLUMN = "iteration"
+#: on the arenas: the greatest height any of the row's finished episodes reached, and the least distance
+#: any came to a goal (arena units; sipp_pomdp.run.envs.EpisodeApproach)
+ARENA_COLUMNS = ["episode_highest", "episode_closest"]
 RND_COLUMNS = ["intrinsic_reward", "value_loss_int", "rnd_loss"]
 #: with SIL: its buffer (steps, episodes), the SIL updates of the row's iteration (none until it holds more
 #: than sil.min_steps steps), the share of their sampled steps with R > V (clip(R - V, 0, 1) > 0) and their losses

@@ -210,7 +210,8 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
     rundir.write_protocol_if_missing(run_dir, config, ppo.live_steps)
     provenance.record(run_dir, ppo.live_steps, ppo.iteration)
     goals = goal_cells(config["env"])  # None unless a Dict observation names a desired_goal (PointMaze)
-    columns = (rundir.BASE_COLUMNS + (rundir.RND_COLUMNS if ppo.exploration is not None else [])
+    columns = (rundir.BASE_COLUMNS + (rundir.ARENA_COLUMNS if config["env"]["kind"] == "arena" else [])
+               + (rundir.RND_COLUMNS if ppo.exploration is not None else [])
                + (rundir.GOAL_COLUMNS if goals is not None else [])
                + (rundir.SIL_COLUMNS if ppo.sil is not None else [])
                + (rundir.PRIORITY_COLUMNS if ppo.priority is not None else [])
@@ -287,6 +288,11 @@ def _train(config: dict, run_dir, device: str, resume: bool, progress: bool, vid
                     "lr": lr, "wall_time": wall_time, "rss_mb": tree_rss_mb(),
                     **{k: losses[k] for k in columns if k in losses},
                 }
+                highest = [e["highest"] for e in finished if e.get("highest") is not None]
+                if highest:  # an arena's episodes: the highest any climbed, the nearest any came (run/envs.py)
+                    row["episode_highest"] = max(highest)
+                    closest = [e["closest_to_goal"] for e in finished if e.get("closest_to_goal") is not None]
+                    row["episode_closest"] = min(closest) if closest else None
                 if at_end:  # a state env's success at the episode's last step, beside reached-at-any-step
                     row["success_at_end_rate"] = float(np.mean(at_end))
                 if ppo.buffer is not None and goals is not None:  # REPLAY on a multi-goal env: the goal cells held

@@ -1,0 +1,253 @@
+"""What goal_on_wall asks of an agent, measured on the env (issue 50).
+
+1. Scripted path lengths: ``task_route`` + ``WaypointController`` from the start drawn at each
+   of ``--seeds`` resets: agent steps to the ramp's foot (the agent's centre first over the
+   ramp's footprint, x 18..22, z >= 8), onto the wall top (y > 1.9) and to the goal, and how
+   many starts need the detour around the wall (start z > 7).
+2. Falling off: the agent is driven by the scripted route to a point on the L's long arm
+   (x 18..22, z 14..30, 2 high), stopped, nudged onto the arm's axis (x = 20) and given a
+   heading offset from the axis (+z); then it holds forward (or forward + a turn). A fall is
+   the agent's y dropping 0.3 below the highest it reached. Also the same from rest at the
+   ramp's foot (a run-up: it arrives on the wall at speed), the arm's corner taken at speed,
+   and the agent's own top speed and turn per step (on the floor along z = 3, shifted back
+   30 units whenever it nears the east wall, its velocity kept).
+
+Nothing here changes the task: only the agent's pose at a trial's start is set.
+
+    source .venv/bin/activate && MUJOCO_GL=egl \
+        nice -n 10 taskset -c 1 python benchmarks/goal_on_wall_reach.py [--seeds 50]
+
+Prints markdown tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+
+import mujoco
+import numpy as np
+
+from sipp_pomdp.arena.env import ArenaEnv
+from sipp_pomdp.arena.scripted import FORWARD, LEFT, NOOP, RIGHT, WaypointController, task_route
+from sipp_pomdp.envs import resolve_arena
+
+TASK = "goal_on_wall"
+ARM_X, ARM_Z = (18.0, 22.0), (14.0, 30.0)  # the long arm's top; the short arm: x 22..32, z 26..30
+RAMP_Z = (8.0, 14.0)
+FALL_DROP = 0.3
+
+
+# ---------------------------------------------------------------- helpers
+
+def speed(env) -> float:
+    v = env.agent_velocity
+    return math.hypot(v[0], v[2])
+
+
+def place(env, x=None, z=None, rotation=None, still=True):
+    """Set the agent's arena x, z (same height) and rotation (degrees clockwise from +z)."""
+    q, data = env.world.agent_qpos, env.data
+    p = env.agent_position
+    if x is not None:
+        data.qpos[q[0]] += x - p[0]  # MuJoCo x = arena x
+    if z is not None:
+        data.qpos[q[1]] += z - p[2]  # MuJoCo y = arena z
+    if rotation is not None:
+        data.qpos[q[3]] = math.radians(90.0 - rotation)
+    if still:
+        data.qvel[env.world.agent_velocity] = 0.0
+    mujoco.mj_forward(env.world.model, data)
+
+
+def drive_to_and_stop(env, point, seed=0):
+    """Reset, follow the scripted route up to ``point`` (x, z), braking there, and stop."""
+    env.reset(seed=seed)
+    route = task_route(TASK, env)
+    cut = route.index((20.0, 5.0)) + 1  # the ramp's foot waypoint; then up the axis to point
+    route = route[:cut] + ([(20.0, 10.0)] if point[1] > 10 else []) + [point, (point[0], point[1] + 1)]
+    ctl = WaypointController(route)
+    for _ in range(600):
+        if ctl.index >= len(route) - 1:
+            break
+        env.step(ctl.act(env))
+    for _ in range(40):
+        if speed(env) < 0.05:
+            break
+        env.step(NOOP)
+    return env.agent_position.copy()
+
+
+def where(p) -> str:
+    x, _, z = p
+    if RAMP_Z[0] <= z < ARM_Z[0] and ARM_X[0] <= x <= ARM_X[1]:
+        return "down the ramp"
+    if z < RAMP_Z[0]:
+        return "off the ramp's foot"
+    if z < ARM_Z[0]:
+        return "ramp's " + ("west" if x < 20 else "east") + " side"
+    if x < ARM_X[0]:
+        return "arm's west side"
+    if x > 32:
+        return "short arm's east end"
+    if x > ARM_X[1] and z < 26:
+        return "arm's east side" if x < 23.5 else "short arm's south side"
+    return "north end" if z > 30 else "?"
+
+
+def hold(env, action, steps=200, then=None):
+    """Hold ``action`` (or ``then(env, k)``'s choice) until a fall, the goal or ``steps``."""
+    start = env.agent_position.copy()
+    top, path, prev = start[1], 0.0, start
+    for k in range(1, steps + 1):
+        a = then(env, k) if then else action
+        _, _, terminated, truncated, info = env.step(a)
+        p = env.agent_position
+        path += math.hypot(p[0] - prev[0], p[2] - prev[2])
+        prev = p.copy()
+        top = max(top, p[1])
+        if info["success"]:
+            return dict(steps=k, fell=False, goal=True, path=path, speed=speed(env), where="goal")
+        if p[1] < top - FALL_DROP:
+            return dict(steps=k, fell=True, goal=False, path=path, speed=speed(env), where=where(p))
+        if terminated or truncated:
+            break
+    return dict(steps=k, fell=False, goal=False, path=path, speed=speed(env), where="stayed on")
+
+
+def fmt_stats(xs):
+    return f"{min(xs)} / {statistics.median(xs):g} / {max(xs)}" if xs else "-"
+
+
+# ---------------------------------------------------------------- 1. path lengths
+
+def path_lengths(env, seeds):
+    rows = []
+    for seed in range(seeds):
+        env.reset(seed=seed)
+        start = env.agent_position.copy()
+        route = task_route(TASK, env)
+        detour = start[2] > 7
+        ctl = WaypointController(route)
+        foot = top = goal = None
+        for _ in range(1000):
+            _, _, terminated, truncated, info = env.step(ctl.act(env))
+            x, y, z = env.agent_position
+            k = info["steps"]
+            if foot is None and ARM_X[0] <= x <= ARM_X[1] and z >= RAMP_Z[0]:
+                foot = k
+            if top is None and y > 1.9:
+                top = k
+            if info["success"]:
+                goal = k
+            if terminated or truncated:
+                break
+        rows.append(dict(seed=seed, detour=detour, foot=foot, top=top, goal=goal))
+    print(f"### 1. Scripted route (task_route + WaypointController), {seeds} reset seeds\n")
+    print("| starts | n | to the ramp's foot | onto the wall top (y > 1.9) | to the goal | failed |")
+    print("|---|---|---|---|---|---|")
+    for name, sel in (("all", rows), ("no detour (start z <= 7)", [r for r in rows if not r["detour"]]),
+                      ("detour around the wall", [r for r in rows if r["detour"]])):
+        cols = [fmt_stats([r[c] for r in sel if r[c] is not None]) for c in ("foot", "top", "goal")]
+        print(f"| {name} | {len(sel)} | " + " | ".join(cols) + f" | {sum(r['goal'] is None for r in sel)} |")
+    print("\nagent steps, min / median / max; 1 agent step = 6 physics frames = 0.12 s; episodes last 1000\n")
+
+
+# ---------------------------------------------------------------- 2. falling off
+
+def falls(env):
+    stop = drive_to_and_stop(env, (20.0, 15.0))
+    offsets = (0, 5, 10, 15, 20, 30, 45)
+    print("### 2a. Straight ahead at full forward, heading offset from the long arm's axis\n")
+    print(f"Stopped by the route at x {stop[0]:.2f}, z {stop[2]:.2f} (then set to x 20.00, z 15.00, at rest), "
+          "or from rest at the ramp's foot (x 20, z 6: a 6-unit ramp, then the wall top at speed). "
+          "Offset to the west edge (x = 18, open all along) or the east (x = 22, open for z < 26, "
+          "then the short arm). Steps / path to the fall, speed when it fell.\n")
+    print("| offset (deg) | from rest on top, west | from rest on top, east | run-up from the ramp's foot, west |")
+    print("|---|---|---|---|")
+    for off in offsets:
+        cells = []
+        for z0, sign in ((15.0, -1), (15.0, 1), (6.0, -1)):
+            drive_to_and_stop(env, (20.0, 15.0 if z0 > 10 else 5.0))
+            place(env, x=20.0, z=z0, rotation=(sign * off) % 360)
+            r = hold(env, FORWARD)
+            cells.append(f"{r['steps']} steps, {r['path']:.1f} u, {r['speed']:.0f} u/s, {r['where']}"
+                         if r["fell"] else f"{r['where']} ({r['steps']} steps)")
+        print(f"| {off} | " + " | ".join(cells) + " |")
+
+    print("\n### 2b. Turning at full speed on the wall top\n")
+    print("| from rest at x 20, z 15, heading +z | result |")
+    print("|---|---|")
+    for name, act in (("forward + right held", FORWARD + RIGHT), ("forward + left held", FORWARD + LEFT)):
+        drive_to_and_stop(env, (20.0, 15.0))
+        place(env, x=20.0, z=15.0, rotation=0.0)
+        r = hold(env, act)
+        print(f"| {name} | " + (f"fell after {r['steps']} steps ({r['path']:.1f} u, {r['speed']:.0f} u/s), {r['where']}"
+                                if r["fell"] else r["where"]) + " |")
+    # The L's corner: forward along the arm, from z_turn forward + right until facing +x (the goal), then forward.
+    for z_turn in (18, 20, 22, 24, 26, 27.5):
+        drive_to_and_stop(env, (20.0, 15.0))
+        place(env, x=20.0, z=15.0, rotation=0.0)
+        state = {"turning": False}
+
+        def corner(env, k, z_turn=z_turn, state=state):
+            if env.agent_position[2] >= z_turn:
+                state["turning"] = True
+            if state["turning"] and abs(((env.agent_rotation - 90.0 + 180) % 360) - 180) > 6:
+                return FORWARD + RIGHT
+            return FORWARD
+
+        r = hold(env, None, then=corner)
+        v = f"{r['speed']:.0f} u/s"
+        res = (f"reached the goal in {r['steps']} steps" if r["goal"] else
+               f"fell after {r['steps']} steps ({r['path']:.1f} u, {v}), {r['where']}" if r["fell"] else r["where"])
+        print(f"| forward, at z >= {z_turn} forward + right to face the goal (+x), then forward | {res} |")
+
+    print("\n### 2c. Our agent's speed and turn per agent step (on the floor, from rest, forward held)\n")
+    env.reset(seed=0)
+    place(env, x=4.0, z=3.0, rotation=90.0)
+    print("| forward steps from rest | speed (u/s) | units this step |")
+    print("|---|---|---|")
+    prev_x, shifted = env.agent_position[0], 0.0
+    for k in range(1, 41):
+        env.step(FORWARD)
+        x = env.agent_position[0] + shifted
+        if k in (1, 2, 3, 4, 5, 6, 8, 10, 15, 20, 30, 40):
+            print(f"| {k} | {speed(env):.1f} | {x - prev_x:.2f} |")
+        prev_x = x
+        if env.agent_position[0] > 34:  # back 30 units, velocity kept
+            place(env, x=env.agent_position[0] - 30.0, still=False)
+            shifted += 30.0
+    top = speed(env)
+    x0 = env.agent_position[0] + shifted
+    n = 0
+    while speed(env) > 0.05 and n < 50:
+        env.step(NOOP)
+        n += 1
+        if env.agent_position[0] > 34:
+            place(env, x=env.agent_position[0] - 30.0, still=False)
+            shifted += 30.0
+    coast = env.agent_position[0] + shifted - x0
+    rot0 = env.agent_rotation
+    env.step(RIGHT)
+    turn = (env.agent_rotation - rot0) % 360
+    print(f"\nAfter 40 forward steps: {top:.1f} u/s = {top * 0.12:.2f} u per agent step "
+          f"(terminal: 1.2 u/s a frame x 0.976 / 0.024 = 48.8 u/s = 5.86 u/step); "
+          f"no-move from there: stops in {n} steps, {coast:.1f} u. "
+          f"Turn: {turn:.1f} deg per agent step (2 deg a frame x 6 frames), 90 deg in "
+          f"{math.ceil(90 / turn)} steps.\n")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=50)
+    args = parser.parse_args()
+    env = ArenaEnv(resolve_arena(TASK))
+    path_lengths(env, args.seeds)
+    falls(env)
+    env.close()
+
+
+if __name__ == "__main__":
+    main()
