@@ -79,41 +79,74 @@ def drive_to_and_stop(env, point, seed=0):
     return env.agent_position.copy()
 
 
-def where(p) -> str:
-    x, _, z = p
-    if RAMP_Z[0] <= z < ARM_Z[0] and ARM_X[0] <= x <= ARM_X[1]:
-        return "down the ramp"
+def on_top(x, z) -> bool:
+    """Over the ramp or the L's top (the agent's centre)."""
+    return (ARM_X[0] <= x <= ARM_X[1] and RAMP_Z[0] <= z <= ARM_Z[1]) or (22.0 <= x <= 32.0 and 26.0 <= z <= 30.0)
+
+
+def edge(p, prev) -> str:
+    """Which edge the agent's centre crossed going from prev to p."""
+    x, z = p[0], p[2]
     if z < RAMP_Z[0]:
-        return "off the ramp's foot"
+        return "back off the ramp's foot"
     if z < ARM_Z[0]:
         return "ramp's " + ("west" if x < 20 else "east") + " side"
     if x < ARM_X[0]:
         return "arm's west side"
-    if x > 32:
+    if z > ARM_Z[1]:
+        return "north end"
+    if x > 32.0:
         return "short arm's east end"
-    if x > ARM_X[1] and z < 26:
-        return "arm's east side" if x < 23.5 else "short arm's south side"
-    return "north end" if z > 30 else "?"
+    return "short arm's south side" if prev[2] >= 26.0 else "arm's east side"
 
 
-def hold(env, action, steps=200, then=None):
-    """Hold ``action`` (or ``then(env, k)``'s choice) until a fall, the goal or ``steps``."""
-    start = env.agent_position.copy()
-    top, path, prev = start[1], 0.0, start
+def hold(env, action, steps=120, then=None):
+    """Hold ``action`` (or ``then(env, k)``'s choice) until the agent leaves the top and lands on
+    the floor, reaches the goal, or ``steps`` pass. Returns the step, path and speed where its
+    centre first left the ramp and wall top (after it was over them), and the highest y."""
+    prev = env.agent_position.copy()
+    path, was_on, left, peak = 0.0, on_top(prev[0], prev[2]), None, prev[1]
     for k in range(1, steps + 1):
-        a = then(env, k) if then else action
-        _, _, terminated, truncated, info = env.step(a)
-        p = env.agent_position
+        _, _, terminated, truncated, info = env.step(then(env, k) if then else action)
+        p = env.agent_position.copy()
         path += math.hypot(p[0] - prev[0], p[2] - prev[2])
-        prev = p.copy()
-        top = max(top, p[1])
+        peak = max(peak, p[1])
+        inside = on_top(p[0], p[2])
+        if left is None and was_on and not inside and p[1] > 0.3:
+            left = dict(steps=k, path=path, speed=speed(env), where=edge(p, prev))
+        was_on = was_on or inside
+        prev = p
         if info["success"]:
-            return dict(steps=k, fell=False, goal=True, path=path, speed=speed(env), where="goal")
-        if p[1] < top - FALL_DROP:
-            return dict(steps=k, fell=True, goal=False, path=path, speed=speed(env), where=where(p))
+            return dict(goal=True, fell=False, steps=k, peak=peak)
+        if left and p[1] < 0.3:
+            return dict(left, goal=False, fell=True, peak=peak)
         if terminated or truncated:
             break
-    return dict(steps=k, fell=False, goal=False, path=path, speed=speed(env), where="stayed on")
+    return dict(goal=False, fell=False, steps=k, peak=peak, where="stayed on")
+
+
+def describe(r) -> str:
+    if r["goal"]:
+        return f"reached the goal ({r['steps']} steps)"
+    if not r["fell"]:
+        return f"stayed on ({r['steps']} steps)"
+    air = f", airborne to y {r['peak']:.1f}" if r["peak"] > 2.3 else ""
+    return f"{r['steps']} steps, {r['path']:.1f} u, {r['speed']:.0f} u/s, {r['where']}{air}"
+
+
+def capped(cap, turn_at=None, face=None):
+    """Forward while under ``cap`` u/s (else no move, which brakes); from z >= turn_at, turn
+    right until facing ``face`` degrees."""
+    state = {"turning": False}
+
+    def act(env, k):
+        move = FORWARD if speed(env) < cap else NOOP
+        if turn_at is not None and env.agent_position[2] >= turn_at:
+            state["turning"] = True
+        if state["turning"] and abs((env.agent_rotation - face + 180) % 360 - 180) > 6:
+            return move + RIGHT
+        return move
+    return act
 
 
 def fmt_stats(xs):
@@ -156,55 +189,75 @@ def path_lengths(env, seeds):
 
 # ---------------------------------------------------------------- 2. falling off
 
+def start_on(env, z0, rotation):
+    """Driven by the route to the arm's axis near z0 (or the ramp's foot), stopped, set at (20, z0)."""
+    stop = drive_to_and_stop(env, (20.0, 15.0) if z0 > 10 else (20.0, 5.0))
+    place(env, x=20.0, z=z0, rotation=rotation % 360)
+    return stop
+
+
+FULL = math.inf
+CAPS = (5.0, 10.0, 20.0, FULL)
+
+
+def cap_name(cap):
+    return "full" if cap == FULL else f"{cap:g} u/s"
+
+
 def falls(env):
-    stop = drive_to_and_stop(env, (20.0, 15.0))
+    stop = start_on(env, 15.0, 0.0)
     offsets = (0, 5, 10, 15, 20, 30, 45)
     print("### 2a. Straight ahead at full forward, heading offset from the long arm's axis\n")
-    print(f"Stopped by the route at x {stop[0]:.2f}, z {stop[2]:.2f} (then set to x 20.00, z 15.00, at rest), "
-          "or from rest at the ramp's foot (x 20, z 6: a 6-unit ramp, then the wall top at speed). "
-          "Offset to the west edge (x = 18, open all along) or the east (x = 22, open for z < 26, "
-          "then the short arm). Steps / path to the fall, speed when it fell.\n")
+    print(f"Stopped by the route at x {stop[0]:.2f}, z {stop[2]:.2f}, then set at x 20, z 15 at rest "
+          "(1 unit past the ramp's top; 15 units of arm ahead, 2 to either side), or at rest at the "
+          "ramp's foot (x 20, z 6: 2 units of floor, the 6-unit ramp, then the top at speed). West: "
+          "toward x = 18 (open all along); east: toward x = 22 (open for z < 26, then the short arm). "
+          "Each cell: steps and path until the agent's centre leaves the top, its speed there, the "
+          "edge (every one of these then landed on the floor).\n")
     print("| offset (deg) | from rest on top, west | from rest on top, east | run-up from the ramp's foot, west |")
     print("|---|---|---|---|")
     for off in offsets:
         cells = []
         for z0, sign in ((15.0, -1), (15.0, 1), (6.0, -1)):
-            drive_to_and_stop(env, (20.0, 15.0 if z0 > 10 else 5.0))
-            place(env, x=20.0, z=z0, rotation=(sign * off) % 360)
-            r = hold(env, FORWARD)
-            cells.append(f"{r['steps']} steps, {r['path']:.1f} u, {r['speed']:.0f} u/s, {r['where']}"
-                         if r["fell"] else f"{r['where']} ({r['steps']} steps)")
+            start_on(env, z0, sign * off)
+            cells.append(describe(hold(env, FORWARD)))
         print(f"| {off} | " + " | ".join(cells) + " |")
 
-    print("\n### 2b. Turning at full speed on the wall top\n")
+    print("\n### 2b. The same at capped speeds (west, from rest on top): steps until it leaves the top\n")
+    print("Forward while under the cap, else no move (brakes x0.9 a frame).\n")
+    print("| offset (deg) | " + " | ".join(cap_name(c) for c in CAPS) + " |")
+    print("|---|" + "---|" * len(CAPS))
+    for off in offsets:
+        cells = []
+        for cap in CAPS:
+            start_on(env, 15.0, -off)
+            r = hold(env, None, steps=400, then=capped(cap))
+            cells.append(f"{r['steps']} ({r['where']})" if r["fell"] else describe(r))
+        print(f"| {off} | " + " | ".join(cells) + " |")
+
+    print("\n### 2c. Turning on the wall top\n")
     print("| from rest at x 20, z 15, heading +z | result |")
     print("|---|---|")
     for name, act in (("forward + right held", FORWARD + RIGHT), ("forward + left held", FORWARD + LEFT)):
-        drive_to_and_stop(env, (20.0, 15.0))
-        place(env, x=20.0, z=15.0, rotation=0.0)
-        r = hold(env, act)
-        print(f"| {name} | " + (f"fell after {r['steps']} steps ({r['path']:.1f} u, {r['speed']:.0f} u/s), {r['where']}"
-                                if r["fell"] else r["where"]) + " |")
-    # The L's corner: forward along the arm, from z_turn forward + right until facing +x (the goal), then forward.
-    for z_turn in (18, 20, 22, 24, 26, 27.5):
-        drive_to_and_stop(env, (20.0, 15.0))
-        place(env, x=20.0, z=15.0, rotation=0.0)
-        state = {"turning": False}
+        start_on(env, 15.0, 0.0)
+        print(f"| {name} | {describe(hold(env, act))} |")
+    # The L's corner, without stopping: forward (capped) along the arm; from z_turn, forward + right
+    # until facing the goal (+x), then on. Which z_turn make it, at each cap.
+    turns = (20, 22, 24, 25, 26, 27, 28)
+    for cap in CAPS:
+        made, failed = [], {}
+        for z_turn in turns:
+            start_on(env, 15.0, 0.0)
+            r = hold(env, None, steps=400, then=capped(cap, turn_at=z_turn, face=90.0))
+            if r["goal"]:
+                made.append(f"{z_turn} ({r['steps']} steps)")
+            else:
+                failed.setdefault(r["where"], []).append(z_turn)
+        fails = "; ".join(f"{w} from {', '.join(map(str, zs))}" for w, zs in failed.items())
+        print(f"| corner at {cap_name(cap)}: turn right from z = {', '.join(map(str, turns))} | "
+              f"goal from z {', '.join(made) if made else 'none'}" + (f"; fell: {fails}" if fails else "") + " |")
 
-        def corner(env, k, z_turn=z_turn, state=state):
-            if env.agent_position[2] >= z_turn:
-                state["turning"] = True
-            if state["turning"] and abs(((env.agent_rotation - 90.0 + 180) % 360) - 180) > 6:
-                return FORWARD + RIGHT
-            return FORWARD
-
-        r = hold(env, None, then=corner)
-        v = f"{r['speed']:.0f} u/s"
-        res = (f"reached the goal in {r['steps']} steps" if r["goal"] else
-               f"fell after {r['steps']} steps ({r['path']:.1f} u, {v}), {r['where']}" if r["fell"] else r["where"])
-        print(f"| forward, at z >= {z_turn} forward + right to face the goal (+x), then forward | {res} |")
-
-    print("\n### 2c. Our agent's speed and turn per agent step (on the floor, from rest, forward held)\n")
+    print("\n### 2d. Our agent's speed and turn per agent step (on the floor, from rest, forward held)\n")
     env.reset(seed=0)
     place(env, x=4.0, z=3.0, rotation=90.0)
     print("| forward steps from rest | speed (u/s) | units this step |")
