@@ -5,12 +5,13 @@
    ramp's footprint, x 18..22, z >= 8), onto the wall top (y > 1.9) and to the goal, and how
    many starts need the detour around the wall (start z > 7).
 2. Falling off: the agent is driven by the scripted route to a point on the L's long arm
-   (x 18..22, z 14..30, 2 high), stopped, nudged onto the arm's axis (x = 20) and given a
-   heading offset from the axis (+z); then it holds forward (or forward + a turn). A fall is
-   the agent's y dropping 0.3 below the highest it reached. Also the same from rest at the
-   ramp's foot (a run-up: it arrives on the wall at speed), the arm's corner taken at speed,
-   and the agent's own top speed and turn per step (on the floor along z = 3, shifted back
-   30 units whenever it nears the east wall, its velocity kept).
+   (x 18..22, z 14..30, 2 high), stopped, set on the arm's axis (x 20, z 15) and given a
+   heading offset from the axis (+z); then it holds forward (also capped speeds, forward +
+   a turn, and the L's corner taken without stopping). It falls when its centre leaves the
+   ramp and wall top and it then lands on the floor (y < 0.3). Also from rest at the ramp's
+   foot (a run-up: it arrives on the wall at speed). Last, the agent's own speed and turn
+   per step (on the floor along z = 3, shifted back 30 units whenever it nears the east
+   wall, its velocity kept).
 
 Nothing here changes the task: only the agent's pose at a trial's start is set.
 
@@ -27,16 +28,16 @@ import math
 import statistics
 
 import mujoco
-import numpy as np
 
 from sipp_pomdp.arena.env import ArenaEnv
-from sipp_pomdp.arena.scripted import FORWARD, LEFT, NOOP, RIGHT, WaypointController, task_route
+from sipp_pomdp.arena.scripted import (FORWARD, LEFT, NOOP, RIGHT, STEP_SECONDS, WaypointController,
+                                       bearing, heading_error, task_route)
 from sipp_pomdp.envs import resolve_arena
 
 TASK = "goal_on_wall"
 ARM_X, ARM_Z = (18.0, 22.0), (14.0, 30.0)  # the long arm's top; the short arm: x 22..32, z 26..30
 RAMP_Z = (8.0, 14.0)
-FALL_DROP = 0.3
+GOAL = (30.0, 28.0)
 
 
 # ---------------------------------------------------------------- helpers
@@ -117,34 +118,44 @@ def hold(env, action, steps=120, then=None):
         was_on = was_on or inside
         prev = p
         if info["success"]:
-            return dict(goal=True, fell=False, steps=k, peak=peak)
+            return dict(goal=True, fell=False, steps=k, path=path, peak=peak)
         if left and p[1] < 0.3:
             return dict(left, goal=False, fell=True, peak=peak)
         if terminated or truncated:
             break
-    return dict(goal=False, fell=False, steps=k, peak=peak, where="stayed on")
+    return dict(goal=False, fell=False, steps=k, path=path, peak=peak,
+                where="stayed on" if was_on else "never got on")
+
+
+def mean_speed(r) -> float:
+    """Mean speed (u/s) up to where the agent left the top, or the end."""
+    return r["path"] / (r["steps"] * STEP_SECONDS)
 
 
 def describe(r) -> str:
     if r["goal"]:
         return f"reached the goal ({r['steps']} steps)"
     if not r["fell"]:
-        return f"stayed on ({r['steps']} steps)"
+        return f"{r['where']} ({r['steps']} steps)"
     air = f", airborne to y {r['peak']:.1f}" if r["peak"] > 2.3 else ""
     return f"{r['steps']} steps, {r['path']:.1f} u, {r['speed']:.0f} u/s, {r['where']}{air}"
 
 
-def capped(cap, turn_at=None, face=None):
-    """Forward while under ``cap`` u/s (else no move, which brakes); from z >= turn_at, turn
-    right until facing ``face`` degrees."""
-    state = {"turning": False}
+def capped(cap, turn_at=None):
+    """Forward while under ``cap`` u/s (else no move, which brakes); from z >= turn_at on, steer
+    at the goal without stopping (forward or no move as the cap says, plus a turn while more than
+    4 degrees off its bearing: 12 degrees a step)."""
+    state = {"homing": False}
 
     def act(env, k):
         move = FORWARD if speed(env) < cap else NOOP
-        if turn_at is not None and env.agent_position[2] >= turn_at:
-            state["turning"] = True
-        if state["turning"] and abs((env.agent_rotation - face + 180) % 360 - 180) > 6:
-            return move + RIGHT
+        p = env.agent_position
+        if turn_at is not None and p[2] >= turn_at:
+            state["homing"] = True
+        if state["homing"]:
+            err = heading_error(env.agent_rotation, bearing((p[0], p[2]), GOAL))
+            if abs(err) > 4.0:
+                return move + (RIGHT if err > 0 else LEFT)
         return move
     return act
 
@@ -178,11 +189,12 @@ def path_lengths(env, seeds):
                 break
         rows.append(dict(seed=seed, detour=detour, foot=foot, top=top, goal=goal))
     print(f"### 1. Scripted route (task_route + WaypointController), {seeds} reset seeds\n")
-    print("| starts | n | to the ramp's foot | onto the wall top (y > 1.9) | to the goal | failed |")
-    print("|---|---|---|---|---|---|")
+    print("| starts | n | to the ramp's foot | onto the wall top (y > 1.9) | to the goal | wall top to goal | failed |")
+    print("|---|---|---|---|---|---|---|")
     for name, sel in (("all", rows), ("no detour (start z <= 7)", [r for r in rows if not r["detour"]]),
                       ("detour around the wall", [r for r in rows if r["detour"]])):
         cols = [fmt_stats([r[c] for r in sel if r[c] is not None]) for c in ("foot", "top", "goal")]
+        cols.append(fmt_stats([r["goal"] - r["top"] for r in sel if r["goal"] and r["top"]]))
         print(f"| {name} | {len(sel)} | " + " | ".join(cols) + f" | {sum(r['goal'] is None for r in sel)} |")
     print("\nagent steps, min / median / max; 1 agent step = 6 physics frames = 0.12 s; episodes last 1000\n")
 
@@ -224,7 +236,9 @@ def falls(env):
         print(f"| {off} | " + " | ".join(cells) + " |")
 
     print("\n### 2b. The same at capped speeds (west, from rest on top): steps until it leaves the top\n")
-    print("Forward while under the cap, else no move (brakes x0.9 a frame).\n")
+    print("Forward while under the cap, else no move (brakes x0.9 a frame): the speed swings between "
+          "about half the cap and the cap (one forward step adds up to ~6 u/s, one no-move halves it). "
+          "Each cell: steps until its centre leaves the top, its mean speed till then, the edge.\n")
     print("| offset (deg) | " + " | ".join(cap_name(c) for c in CAPS) + " |")
     print("|---|" + "---|" * len(CAPS))
     for off in offsets:
@@ -232,7 +246,7 @@ def falls(env):
         for cap in CAPS:
             start_on(env, 15.0, -off)
             r = hold(env, None, steps=400, then=capped(cap))
-            cells.append(f"{r['steps']} ({r['where']})" if r["fell"] else describe(r))
+            cells.append(f"{r['steps']} (mean {mean_speed(r):.0f} u/s, {r['where']})" if r["fell"] else describe(r))
         print(f"| {off} | " + " | ".join(cells) + " |")
 
     print("\n### 2c. Turning on the wall top\n")
@@ -241,24 +255,26 @@ def falls(env):
     for name, act in (("forward + right held", FORWARD + RIGHT), ("forward + left held", FORWARD + LEFT)):
         start_on(env, 15.0, 0.0)
         print(f"| {name} | {describe(hold(env, act))} |")
-    # The L's corner, without stopping: forward (capped) along the arm; from z_turn, forward + right
-    # until facing the goal (+x), then on. Which z_turn make it, at each cap.
-    turns = (20, 22, 24, 25, 26, 27, 28)
-    for cap in CAPS:
-        made, failed = [], {}
-        for z_turn in turns:
+    # The L's corner, without stopping: forward (capped) along the arm's axis; from z_turn on,
+    # steer at the goal (forward + turn). Which z_turn reach the goal, at each cap.
+    print("\nThe L's corner without stopping: forward (capped as in 2b) along the axis from rest at "
+          "z 15; from z_turn on, steer at the goal (30, 28) with forward + turn (no in-place turns).\n")
+    print("| cap | mean speed (u/s) | reaches the goal from z_turn = (steps) | leaves the top from z_turn = |")
+    print("|---|---|---|---|")
+    for cap in (5.0, 10.0, 15.0, 20.0, 30.0, FULL):
+        made, failed, speeds = [], [], []
+        for z_turn in (16, 18, 20, 22, 24, 26, 28):
             start_on(env, 15.0, 0.0)
-            r = hold(env, None, steps=400, then=capped(cap, turn_at=z_turn, face=90.0))
-            if r["goal"]:
-                made.append(f"{z_turn} ({r['steps']} steps)")
-            else:
-                failed.setdefault(r["where"], []).append(z_turn)
-        fails = "; ".join(f"{w} from {', '.join(map(str, zs))}" for w, zs in failed.items())
-        print(f"| corner at {cap_name(cap)}: turn right from z = {', '.join(map(str, turns))} | "
-              f"goal from z {', '.join(made) if made else 'none'}" + (f"; fell: {fails}" if fails else "") + " |")
+            r = hold(env, None, steps=400, then=capped(cap, turn_at=z_turn))
+            speeds.append(mean_speed(r))
+            (made.append(f"{z_turn} ({r['steps']})") if r["goal"] else failed.append(f"{z_turn} ({r['where']})"))
+        print(f"| {cap_name(cap)} | {min(speeds):.0f}-{max(speeds):.0f} | {', '.join(made) or 'none'} | "
+              f"{', '.join(failed) or 'none'} |")
 
     print("\n### 2d. Our agent's speed and turn per agent step (on the floor, from rest, forward held)\n")
     env.reset(seed=0)
+    for _ in range(3):  # let the agent settle on the floor (it starts 0.01 above it, not grounded)
+        env.step(NOOP)
     place(env, x=4.0, z=3.0, rotation=90.0)
     print("| forward steps from rest | speed (u/s) | units this step |")
     print("|---|---|---|")
@@ -266,8 +282,9 @@ def falls(env):
     for k in range(1, 41):
         env.step(FORWARD)
         x = env.agent_position[0] + shifted
+        last_step = x - prev_x
         if k in (1, 2, 3, 4, 5, 6, 8, 10, 15, 20, 30, 40):
-            print(f"| {k} | {speed(env):.1f} | {x - prev_x:.2f} |")
+            print(f"| {k} | {speed(env):.1f} | {last_step:.2f} |")
         prev_x = x
         if env.agent_position[0] > 34:  # back 30 units, velocity kept
             place(env, x=env.agent_position[0] - 30.0, still=False)
@@ -285,8 +302,8 @@ def falls(env):
     rot0 = env.agent_rotation
     env.step(RIGHT)
     turn = (env.agent_rotation - rot0) % 360
-    print(f"\nAfter 40 forward steps: {top:.1f} u/s = {top * 0.12:.2f} u per agent step "
-          f"(terminal: 1.2 u/s a frame x 0.976 / 0.024 = 48.8 u/s = 5.86 u/step); "
+    print(f"\nAfter 40 forward steps: {top:.1f} u/s, {last_step:.2f} u per agent step "
+          f"(terminal: 1.2 u/s a frame x 0.976 / 0.024 = 48.8 u/s); "
           f"no-move from there: stops in {n} steps, {coast:.1f} u. "
           f"Turn: {turn:.1f} deg per agent step (2 deg a frame x 6 frames), 90 deg in "
           f"{math.ceil(90 / turn)} steps.\n")
