@@ -7,6 +7,12 @@
 #   sipp-pomdp train --gym PointMaze_Medium_Diverse_GR-v3 --agent sipp_replay_mlp
 
 base: ppo_mlp
+ppo:
+  dual_clip: 3.0          # ours, not the paper's: REPLAY's stored Gaussian actions grow stale as the policy
+                          # narrows (log-probabilities down to -200), their ratios overflowed and PointMaze
+                          # Open_Diverse_G seed 0 went to NaN at ~540k steps; Ye et al. 2020's dual clip
+                          # (c = 3, their value) kept it finite to 1M (docs/state_based.md, "REPLAY on a
+                          # Gaussian policy"). Live on-policy samples almost never reach a ratio of 3.
 replay:
   enabled: true
                           # also Section 5.4's, and the defaults: buffer_size 10, prob (epsilon) 0.3,

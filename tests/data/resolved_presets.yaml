@@ -9170,7 +9170,7 @@ sipp_replay_mlp arena goal:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9255,7 +9255,7 @@ sipp_replay_mlp arena goal_tunnel:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9340,7 +9340,7 @@ sipp_replay_mlp arena my/goal_behind_wall.yaml:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9419,7 +9419,7 @@ sipp_replay_mlp atari Gravitar:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9498,7 +9498,7 @@ sipp_replay_mlp atari Pong:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9579,7 +9579,7 @@ sipp_replay_mlp gym Hopper-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9660,7 +9660,7 @@ sipp_replay_mlp gym InvertedPendulum-v4:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
@@ -9741,7 +9741,7 @@ sipp_replay_mlp gym PointMaze_Medium_Diverse_G-v3:
       epochs: 10
       minibatches: 32
       clip: 0.2
-      dual_clip: null
+      dual_clip: 3.0
       value_clip: null
       vf_coef: 1.0
       ent_coef: 0.0
