@@ -244,7 +244,7 @@ def test_no_probability_of_improvement_or_profiles_without_both_agents(tmp_path,
 
 def test_every_agent_beside_ppo_gets_its_probability_of_improvement_and_a_profile(tmp_path, capsys):
     """Three agents on goal: P(sipp_replay > ppo) and P(sil_ppo > ppo), labelled with the agents'
-    names; rnd_sipp beside rnd too; every agent with 3 runs in the profile, one with 2 named as left out."""
+    names; rnd_sipp beside rnd and sipp_replay beside sil_ppo too; every agent with 3 runs in the profile, one with 2 named as left out."""
     steps = np.arange(1, 11) * 1000
     finals = {"ppo": [0.1, 0.5, 0.6], "sipp_replay": [0.2, 0.5, 0.9], "sil_ppo": [0.5, 0.8, 0.9],
               "rnd": [0.1, 0.2], "rnd_sipp": [0.3, 0.4]}
@@ -256,7 +256,7 @@ def test_every_agent_beside_ppo_gets_its_probability_of_improvement_and_a_profil
     printed = capsys.readouterr().out
     rows = {(r["agent"], r["baseline"]): r for r in read_csv(out / "improvement.csv")}
     assert set(rows) == {("sipp_replay", "ppo"), ("sil_ppo", "ppo"), ("rnd", "ppo"), ("rnd_sipp", "ppo"),
-                         ("rnd_sipp", "rnd")}
+                         ("rnd_sipp", "rnd"), ("sipp_replay", "sil_ppo")}  # the paper's other baseline too
     assert {r["label"] for r in rows.values()} >= {"P(sil_ppo > ppo)", "P(sipp_replay > ppo)", "P(rnd_sipp > rnd)"}
     assert float(rows["sil_ppo", "ppo"]["probability"]) == pytest.approx(7.5 / 9)  # 0.5, 0.8, 0.9 vs 0.1, 0.5, 0.6
     assert float(rows["sipp_replay", "ppo"]["probability"]) == pytest.approx(5.5 / 9)
@@ -484,3 +484,33 @@ def test_a_panel_short_of_figure_9s_axis_says_how_far_it_got():
     assert panel_title("goal_occluded_tunnel", 1_000_960) == "goal occluded tunnel\n(1M of the paper's 2M)"
     assert panel_title("goal_on_wall", 1_000_960) == "goal on wall"  # at the paper's 1M
     assert panel_title("Hopper-v4", 10) == "Hopper-v4"
+
+
+def test_across_tasks_scores_are_normalised_from_random_to_the_best_run(tmp_path):
+    """Issue 47/48: the IQM of (final - random) / (best - random) over every run of every task, and
+    P(agent > baseline) over all tasks as the mean of the per-task probabilities (rliable)."""
+    import json
+
+    from sipp_pomdp.run.report.aggregate import aggregate, read_random_scores
+    from sipp_pomdp.run.report.stats import summarize
+
+    steps = [1000, 2000]
+    finals = {("A", "ppo_mlp"): [10, 20, 30], ("A", "sipp_replay_mlp"): [30, 40, 50],
+              ("B", "ppo_mlp"): [1, 2, 3], ("B", "sipp_replay_mlp"): [0, 1, 2], ("B", "sil_ppo_mlp"): [5, 5, 5]}
+    summaries = []
+    for (task, agent), values in finals.items():
+        runs = [report.load_run(make_run(tmp_path / "runs", f"{task}-{agent}-{i}", task, agent, i, steps, [v, v],
+                                         kind="gym")) for i, v in enumerate(values)]
+        summaries.append(summarize(task, agent, runs, 0.5))
+    for task, score in (("A", 10.0), ("B", 0.0)):
+        (tmp_path / f"random_{task}.json").write_text(json.dumps(
+            {"summary": {"env": task, "mean_return": score, "success_rate": 0.5}, "episodes": []}))
+    found, pairs, bounds, notes = aggregate(summaries, read_random_scores([tmp_path]))
+    assert bounds == {"A": (10.0, 50.0), "B": (0.0, 5.0)}  # random 0, the best run 1; episode_return, not success
+    replay = next(a for a in found if a.agent == "sipp_replay_mlp")
+    np.testing.assert_allclose(np.sort(replay.scores, axis=0), [[0.5, 0.0], [0.75, 0.2], [1.0, 0.4]])
+    assert replay.low <= replay.iqm <= replay.high and replay.runs_per_task == 3
+    assert "sil_ppo_mlp: no runs on A; not aggregated" in notes
+    p = next(x for x in pairs if x.label == "P(sipp_replay_mlp > ppo_mlp)")
+    # task A: every replay run beats every PPO run but 30 = 30 (8.5 of 9); task B: 1 of 9 wins, 2 ties (2 of 9)
+    assert p.probability == pytest.approx((8.5 / 9 + 2 / 9) / 2)

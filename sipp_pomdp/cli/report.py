@@ -25,6 +25,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--zoom", type=float, default=None, metavar="STEPS",
                         help="also plot the curves up to STEPS live steps only (curves_to_<STEPS>.png/.svg), "
                              "for agents that end alike and part on the way; the tables are unchanged")
+    parser.add_argument("--random", nargs="+", metavar="FILE.json",
+                        help="`evaluate random --output` files (or folders of them), one per task: adds "
+                             "aggregate.md/.csv, across tasks the IQM of normalised scores (random = 0, the "
+                             "best run = 1) and P(agent > baseline) over all tasks, with rliable")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,7 +44,11 @@ def run(args: argparse.Namespace) -> int:
     if args.zoom is not None and (args.atari or not args.zoom > 0):
         print("report: --zoom takes a positive number of live steps, and arena runs only", file=sys.stderr)
         return 2
-    make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom)
+    if args.random and args.atari:
+        print("report: --random takes arena and state-based runs; --atari compares with the paper's table",
+              file=sys.stderr)
+        return 2
+    make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom, random=args.random)
     try:
         written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
     except ReportError as exc:
@@ -48,6 +56,8 @@ def run(args: argparse.Namespace) -> int:
         return 2
     table = Path(args.out) / ("atari.md" if args.atari else "final.md")
     print(table.read_text(), end="")
+    if args.random:
+        print((Path(args.out) / "aggregate.md").read_text(), end="")
     for path in written:
         print(f"wrote {path}")
     return 0

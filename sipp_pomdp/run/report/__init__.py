@@ -62,7 +62,7 @@ from sipp_pomdp.run.report.plots import MIN_RUNS_FOR_PROFILES, plot_curves, plot
 from sipp_pomdp.run.report.runs import (TASK_ORDER, ReportError, Run, RunNotReady, aligned_curves, find_run_dirs,
                                         group_runs, interpolate_on_grid, load_run, load_runs, replay_rules, smooth,
                                         step_grid)
-from sipp_pomdp.run.report.stats import (BASELINE_AGENT, BOOTSTRAP_RESAMPLES, CONFIDENCE, IMPROVEMENT_PAIRS,
+from sipp_pomdp.run.report.stats import (BASELINE_AGENTS, BOOTSTRAP_RESAMPLES, CONFIDENCE, IMPROVEMENT_PAIRS,
                                          Improvement, Summary, final_value, improvement_pairs, improvements,
                                          interquartile_mean, iqm_confidence_interval, probability_of_improvement,
                                          summarize, summarize_values)
@@ -72,7 +72,7 @@ from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table
                                           trained_with_markdown)
 
 __all__ = [
-    "ATARI_AGENT_LABELS", "ATARI_FRAME_SKIP", "BASELINE_AGENT", "BOOTSTRAP_RESAMPLES", "CONFIDENCE",
+    "ATARI_AGENT_LABELS", "ATARI_FRAME_SKIP", "BASELINE_AGENTS", "BOOTSTRAP_RESAMPLES", "CONFIDENCE",
     "IMPROVEMENT_PAIRS", "MIN_RUNS_FOR_PROFILES", "PAPER_ATARI_FRAMES", "PAPER_ATARI_SCORES", "TASK_ORDER",
     "THRESHOLDS", "TRAILING_EPISODES", "Efficiency", "Improvement", "ReportError", "Run", "RunNotReady", "Summary",
     "aligned_curves", "area_under_curve", "atari_label", "atari_table_csv", "atari_table_markdown",

@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from sipp_pomdp.run.diagnostics import diagnostics_tables
+from sipp_pomdp.run.report.aggregate import aggregate, aggregate_csv, aggregate_markdown, read_random_scores
 from sipp_pomdp.run.report.efficiency import efficiencies
 from sipp_pomdp.run.report.plots import plot_curves, plot_performance_profiles
 from sipp_pomdp.run.report.runs import group_runs, load_runs
@@ -16,12 +17,14 @@ from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table
 
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
-                grid_points: int = 200, final_fraction: float = 0.1, zoom: float | None = None) -> list[Path]:
+                grid_points: int = 200, final_fraction: float = 0.1, zoom: float | None = None,
+                random: list[str | Path] | None = None) -> list[Path]:
     """Curves (curves.png/.svg, and with ``zoom`` curves_to_<zoom>.png/.svg over the live steps up
     to it: only the plot is cut, not the tables), tables (final.md, final.csv, runs.csv), sample efficiency
     (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
     final.md, improvement.csv, and on the AUC in efficiency.md, efficiency_improvement.csv) and
-    performance profiles (profiles.png/.svg) in `out`."""
+    performance profiles (profiles.png/.svg) in `out`. With ``random`` (``evaluate random --output``
+    files or folders of them), across tasks too: aggregate.md and .csv (aggregate.py)."""
     out = Path(out)
     runs = load_runs(run_dirs)
     groups = group_runs(runs)
@@ -43,6 +46,11 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
          + improvements_markdown(faster, "Probability of improvement on the AUC", "has a larger AUC")),
         ("efficiency.csv", efficiency_table_csv(efficiency)),
     ]
+    if random:
+        scores = read_random_scores(random)
+        found_all, pairs, bounds, notes = aggregate(summaries, scores)
+        outputs += [("aggregate.md", aggregate_markdown(found_all, pairs, bounds, notes)),
+                    ("aggregate.csv", aggregate_csv(found_all, pairs))]
     if found:
         outputs.append(("improvement.csv", improvements_csv(found)))
     if faster:

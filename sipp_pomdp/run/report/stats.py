@@ -14,10 +14,14 @@ from sipp_pomdp.run.report.runs import Run
 
 BOOTSTRAP_RESAMPLES = 2000  # as rliable's own examples for probability of improvement and profiles
 CONFIDENCE = 0.95
-#: every other agent on a task is compared with this one: P(agent > ppo)
-BASELINE_AGENT = "ppo"
-#: (agent, baseline) preset pairs compared besides those with BASELINE_AGENT
-IMPROVEMENT_PAIRS = [("rnd_sipp", "rnd")]
+#: every other agent on a task is compared with the first of these present: P(agent > ppo), or on the
+#: state-based tasks P(agent > ppo_mlp)
+BASELINE_AGENTS = ("ppo", "ppo_mlp")
+#: (agent, baseline) preset pairs compared besides those with the baseline: the paper's other baselines
+IMPROVEMENT_PAIRS = [("rnd_sipp", "rnd"), ("sipp_replay", "sil_ppo"),
+                     ("sipp_match", "sil_ppo_mlp"), ("sipp_match", "per_ppo_mlp"),
+                     ("sipp_replay_mlp", "sil_ppo_mlp"), ("sipp_replay_mlp", "per_ppo_mlp"),
+                     ("sipp_replay_mlp", "sipp_match")]
 
 
 @dataclass
@@ -120,9 +124,10 @@ def probability_of_improvement(task: str, agent: "Summary", baseline: "Summary",
 
 
 def improvement_pairs(agents: list[str]) -> list[tuple[str, str]]:
-    """(agent, baseline) pairs among one task's ``agents``: every agent against BASELINE_AGENT, then the
-    IMPROVEMENT_PAIRS present."""
-    pairs = [(a, BASELINE_AGENT) for a in agents if a != BASELINE_AGENT and BASELINE_AGENT in agents]
+    """(agent, baseline) pairs among one task's ``agents``: every agent against the first of BASELINE_AGENTS
+    present, then the IMPROVEMENT_PAIRS present."""
+    baseline = next((b for b in BASELINE_AGENTS if b in agents), None)
+    pairs = [(a, baseline) for a in agents if baseline is not None and a != baseline]
     return pairs + [(a, b) for a, b in IMPROVEMENT_PAIRS if a in agents and b in agents and (a, b) not in pairs]
 
 
