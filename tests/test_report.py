@@ -514,3 +514,25 @@ def test_across_tasks_scores_are_normalised_from_random_to_the_best_run(tmp_path
     p = next(x for x in pairs if x.label == "P(sipp_replay_mlp > ppo_mlp)")
     # task A: every replay run beats every PPO run but 30 = 30 (8.5 of 9); task B: 1 of 9 wins, 2 ties (2 of 9)
     assert p.probability == pytest.approx((8.5 / 9 + 2 / 9) / 2)
+
+
+def test_approach_table_counts_successes_and_the_climb_per_100k_live_steps(tmp_path):
+    """Issue 50: goal on wall's runs never succeed, so per 100k steps the table gives the successes, the first,
+    how high the episodes climbed and how near they came, and RND's intrinsic reward."""
+    run = make_run(tmp_path / "runs", "wall", "goal_on_wall", "rnd_sipp", 0, [50_000, 150_000, 200_000], [0, 0, 0])
+    with open(run / "metrics.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["live_steps", "episodes", "new_episodes", "success_rate", "episode_return", "episode_highest",
+                    "episode_closest", "intrinsic_reward"])
+        w.writerow([50_000, 4, 4, 0.0, 0.0, 0.5, 9.0, 0.02])
+        w.writerow([100_000, 8, 4, 0.0, 0.0, 2.0, 6.0, 0.04])
+        w.writerow([150_000, 12, 4, 0.25, 0.25, 2.1, 0.0, 0.01])
+        w.writerow([200_000, 14, 2, 0.5, 0.5, 1.0, 3.0, ""])
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    rows = read_csv(out / "approach.csv")
+    assert [(r["until"], r["episodes"], r["successes"], r["highest"], r["closest"]) for r in rows] == [
+        ("100000", "8", "0", "2.0", "6.0"), ("200000", "6", "2", "2.1", "0.0")]
+    assert rows[0]["first_success"] == "150000.0"
+    assert float(rows[0]["intrinsic_reward"]) == pytest.approx(0.03) and float(rows[1]["intrinsic_reward"]) == 0.01
+    assert "| wall | 150k | 100k | 8 | 0 | 2.00 | 6.00 | 0.0300 |" in (out / "approach.md").read_text()

@@ -11,7 +11,15 @@ stretches split its logged live steps into ``STRETCHES`` equal parts):
   over their number (``replay_reward_per_episode`` weighted by ``replays_completed``): 1.0 on
   the binary tasks when every replay is played to its rewarding last step;
 - ``stored length`` and ``stored age``: the stored episodes' mean length (steps) and age (live
-  steps since each was stored), at the stretch's last row.
+  steps since each was stored), at the stretch's last row;
+- ``replay logp``: the mean log-probability of the replayed actions under the policy that collected
+  them (is REPLAY imitated, or are its episodes stale?);
+- ``goals held``: on a multi-goal env (PointMaze), the distinct goal cells of the stored episodes at
+  the stretch's last row.
+
+``approach_tables`` gives, for arena runs, what a task no run solves still shows per 100k live
+steps: the successes and the first, how high the episodes climbed, how near they came, and with
+RND the intrinsic reward (``approach.md``, ``approach.csv``).
 """
 
 from __future__ import annotations
@@ -32,14 +40,28 @@ def _num(text) -> float:
         return math.nan
 
 
-def run_diagnostics(run_dir: Path) -> dict | None:
-    """The diagnostics of one run, or None when its metrics.csv has no REPLAY columns or rows."""
-    path = Path(run_dir) / "metrics.csv"
+OPTIONAL = ("replay_logp", "buffer_goals")
+
+
+def _read(path: Path, needed, optional=()) -> list[dict] | None:
+    """metrics.csv's rows as numbers (NaN where empty or absent); None without every ``needed`` column."""
     with open(path, newline="") as f:
         reader = csv.DictReader(f)
-        if not set(NEEDED) <= set(reader.fieldnames or []):
+        if not set(needed) <= set(reader.fieldnames or []):
             return None
-        rows = [{k: _num(r[k]) for k in NEEDED} for r in reader]
+        return [{k: _num(r.get(k)) for k in (*needed, *optional)} for r in reader]
+
+
+def _mean(values) -> float:
+    values = [v for v in values if not math.isnan(v)]
+    return sum(values) / len(values) if values else math.nan
+
+
+def run_diagnostics(run_dir: Path) -> dict | None:
+    """The diagnostics of one run, or None when its metrics.csv has no REPLAY columns or rows."""
+    rows = _read(Path(run_dir) / "metrics.csv", NEEDED, OPTIONAL)
+    if rows is None:
+        return None
     rows = [r for r in rows if not math.isnan(r["live_steps"])]
     if not rows:
         return None
@@ -60,6 +82,7 @@ def run_diagnostics(run_dir: Path) -> dict | None:
             "replay_share": sum(shares) / len(shares) if shares else math.nan,
             "reward_per_replay": rewarded / completed if completed else math.nan,
             "stored_length": part[-1]["buffer_mean_length"], "stored_age": part[-1]["buffer_mean_age"],
+            "replay_logp": _mean(r["replay_logp"] for r in part), "goals_held": part[-1]["buffer_goals"],
         })
     return {"first_stored": first, "last_step": last_step, "stretches": stretches}
 
@@ -76,32 +99,84 @@ def _steps(x: float | None) -> str:
 
 def diagnostics_tables(runs) -> tuple[str, str] | None:
     """(replay.md, replay.csv) for the runs (report.Run objects) trained with REPLAY; None if none was."""
+    found = [(run, d) for run in runs if run.replay != "off" and (d := run_diagnostics(run.path)) is not None]
+    if not found:
+        return None
+    goals = any(not math.isnan(s["goals_held"]) for _, d in found for s in d["stretches"])
     md = ["| run | buffer first held an episode | until | replays | replay share | reward per replay "
-          "| stored length | stored age |", "|---|---|---|---|---|---|---|---|"]
+          "| stored length | stored age | replay logp |" + (" goals held |" if goals else ""),
+          "|---|---|---|---|---|---|---|---|---|" + ("---|" if goals else "")]
     csv_rows = [["run", "task", "agent", "seed", "first_stored", "until", "replays", "replay_share",
-                 "reward_per_replay", "stored_length", "stored_age"]]
-    any_run = False
-    for run in runs:
-        if run.replay == "off":
-            continue
-        d = run_diagnostics(run.path)
-        if d is None:
-            continue
-        any_run = True
+                 "reward_per_replay", "stored_length", "stored_age", "replay_logp", "goals_held"]]
+    for run, d in found:
         for k, s in enumerate(d["stretches"]):
             head = f"{run.path.name} | {_steps(d['first_stored'])}" if k == 0 else " | "
             md.append(f"| {head} | {_steps(s['until'])} | {s['replays']} | {_f(s['replay_share'])} | "
-                      f"{_f(s['reward_per_replay'])} | {_f(s['stored_length'], 0)} | {_f(s['stored_age'], 0)} |")
+                      f"{_f(s['reward_per_replay'])} | {_f(s['stored_length'], 0)} | {_f(s['stored_age'], 0)} | "
+                      f"{_f(s['replay_logp'])} |" + (f" {_f(s['goals_held'], 0)} |" if goals else ""))
             csv_rows.append([run.path.name, run.task, run.agent, run.seed, d["first_stored"], s["until"],
                              s["replays"], s["replay_share"], s["reward_per_replay"], s["stored_length"],
-                             s["stored_age"]])
-    if not any_run:
-        return None
+                             s["stored_age"], s["replay_logp"], s["goals_held"]])
     md += ["", f"Each run's logged live steps in {STRETCHES} equal stretches (`until`: the stretch's end). "
            "replays: replays completed in the stretch; replay share: mean replayed share of a rollout's steps; "
            "reward per replay: raw stored rewards of the completed replays per replay (1.0 on the binary tasks "
            "when replays are whole); stored length / age: the buffer's mean episode length (steps) and age "
-           "(live steps since stored) at the stretch's end."]
-    text = "\n".join(",".join("" if (isinstance(v, float) and math.isnan(v)) or v is None else str(v) for v in row)
-                     for row in csv_rows) + "\n"
-    return "\n".join(md) + "\n", text
+           "(live steps since stored) at the stretch's end; replay logp: the replayed actions' mean "
+           "log-probability under the collecting policy"
+           + ("; goals held: the distinct goal cells of the stored episodes at the stretch's end." if goals else ".")]
+    return "\n".join(md) + "\n", _csv(csv_rows)
+
+
+def _csv(rows: list[list]) -> str:
+    return "\n".join(",".join("" if (isinstance(v, float) and math.isnan(v)) or v is None else str(v) for v in row)
+                     for row in rows) + "\n"
+
+
+APPROACH_STRETCH = 100_000  # live steps per row of approach.md (issue 50: "per 100k steps")
+APPROACH_NEEDED = ("live_steps", "new_episodes", "success_rate", "episode_highest", "episode_closest")
+
+
+def run_approach(run_dir: Path) -> dict | None:
+    """One arena run's successes, first success, highest climb, nearest approach and intrinsic reward per
+    APPROACH_STRETCH live steps; None without the approach columns (runs from before them)."""
+    rows = _read(Path(run_dir) / "metrics.csv", APPROACH_NEEDED, ("intrinsic_reward",))
+    if not rows:
+        return None
+    first = next((r["live_steps"] for r in rows if r["success_rate"] > 0), None)
+    last = max(r["live_steps"] for r in rows)
+    stretches = []
+    for k in range(math.ceil(last / APPROACH_STRETCH)):
+        low, high = k * APPROACH_STRETCH, (k + 1) * APPROACH_STRETCH
+        part = [r for r in rows if low < r["live_steps"] <= high]
+        episodes = sum(r["new_episodes"] for r in part if not math.isnan(r["new_episodes"]))
+        successes = sum(r["success_rate"] * r["new_episodes"] for r in part if not math.isnan(r["success_rate"]))
+        highest = [r["episode_highest"] for r in part if not math.isnan(r["episode_highest"])]
+        closest = [r["episode_closest"] for r in part if not math.isnan(r["episode_closest"])]
+        stretches.append({"until": min(high, last), "episodes": int(episodes), "successes": int(round(successes)),
+                          "highest": max(highest) if highest else math.nan,
+                          "closest": min(closest) if closest else math.nan,
+                          "intrinsic_reward": _mean(r["intrinsic_reward"] for r in part)})
+    return {"first_success": first, "stretches": stretches}
+
+
+def approach_tables(runs) -> tuple[str, str] | None:
+    """(approach.md, approach.csv) for the arena runs that log episode_highest / episode_closest; else None."""
+    found = [(run, d) for run in runs if run.env_kind == "arena" and (d := run_approach(run.path)) is not None]
+    if not found:
+        return None
+    md = ["| run | first success | until | episodes | successes | highest | nearest to the goal | intrinsic reward |",
+          "|---|---|---|---|---|---|---|---|"]
+    csv_rows = [["run", "task", "agent", "seed", "first_success", "until", "episodes", "successes", "highest",
+                 "closest", "intrinsic_reward"]]
+    for run, d in found:
+        for k, s in enumerate(d["stretches"]):
+            head = (f"{run.path.name} | {_steps(d['first_success']) if d['first_success'] else 'no success'}"
+                    if k == 0 else " | ")
+            md.append(f"| {head} | {_steps(s['until'])} | {s['episodes']} | {s['successes']} | {_f(s['highest'])} | "
+                      f"{_f(s['closest'])} | {_f(s['intrinsic_reward'], 4)} |")
+            csv_rows.append([run.path.name, run.task, run.agent, run.seed, d["first_success"], s["until"],
+                             s["episodes"], s["successes"], s["highest"], s["closest"], s["intrinsic_reward"]])
+    md += ["", f"Per {APPROACH_STRETCH // 1000}k live steps of each run: the live episodes that finished and "
+           "succeeded; highest: the greatest height (arena units) any of them climbed; nearest: the least "
+           "distance any came to a goal; intrinsic reward: RND's mean per step, where the run has it."]
+    return "\n".join(md) + "\n", _csv(csv_rows)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sipp_pomdp.run.diagnostics import diagnostics_tables
+from sipp_pomdp.run.diagnostics import approach_tables, diagnostics_tables
 from sipp_pomdp.run.report.aggregate import aggregate, aggregate_csv, aggregate_markdown, read_random_scores
 from sipp_pomdp.run.report.efficiency import efficiencies
 from sipp_pomdp.run.report.plots import plot_curves, plot_performance_profiles
@@ -58,4 +58,7 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     replay = diagnostics_tables(runs)  # REPLAY's own numbers, for the runs that have it
     if replay is not None:
         outputs += [("replay.md", replay[0]), ("replay.csv", replay[1])]
+    approach = approach_tables(runs)  # arena runs: successes, climb and approach per 100k live steps
+    if approach is not None:
+        outputs += [("approach.md", approach[0]), ("approach.csv", approach[1])]
     return written + write_texts(out, outputs)
