@@ -178,5 +178,6 @@ def approach_tables(runs) -> tuple[str, str] | None:
                              s["episodes"], s["successes"], s["highest"], s["closest"], s["intrinsic_reward"]])
     md += ["", f"Per {APPROACH_STRETCH // 1000}k live steps of each run: the live episodes that finished and "
            "succeeded; highest: the greatest height (arena units) any of them climbed; nearest: the least "
-           "distance any came to a goal; intrinsic reward: RND's mean per step, where the run has it."]
+           "distance any came to a goal; intrinsic reward: RND's mean raw reward per step (the predictor's error "
+           "before normalisation), where the run has it."]
     return "\n".join(md) + "\n", _csv(csv_rows)
