@@ -148,6 +148,8 @@ def run_approach(run_dir: Path) -> dict | None:
     for k in range(math.ceil(last / APPROACH_STRETCH)):
         low, high = k * APPROACH_STRETCH, (k + 1) * APPROACH_STRETCH
         part = [r for r in rows if low < r["live_steps"] <= high]
+        if not any(r["new_episodes"] > 0 for r in part):  # e.g. the few steps past the budget's last 100k
+            continue
         episodes = sum(r["new_episodes"] for r in part if not math.isnan(r["new_episodes"]))
         successes = sum(r["success_rate"] * r["new_episodes"] for r in part if not math.isnan(r["success_rate"]))
         highest = [r["episode_highest"] for r in part if not math.isnan(r["episode_highest"])]
