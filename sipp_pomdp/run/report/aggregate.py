@@ -95,6 +95,11 @@ def aggregate(summaries: list[Summary], random: dict[str, dict[str, float]], see
         runs = min(len(by_key[t, agent].finals) for t in tasks)
         matrices[agent] = np.stack([_matrix(by_key[t, agent], runs) for t in tasks], axis=1)  # (runs, tasks)
 
+    flat = [t for t in tasks if best[t] <= random[t]]
+    if flat:
+        notes.append("no run beats the random policy on " + ", ".join(flat)
+                     + ": there the normalised score is final - random (a span of 1)")
+
     def normalised(m: np.ndarray) -> np.ndarray:
         low = np.array([random[t] for t in tasks])
         span = np.array([best[t] for t in tasks]) - low
