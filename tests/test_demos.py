@@ -75,3 +75,13 @@ def test_a_run_starts_with_the_recorded_episodes_in_its_buffer(goal_demos, tmp_p
                  "--set", f"replay.seed_episodes={path}", "--run-dir", str(other), "--no-progress"]) == 1
     assert "recorded in another env" in capsys.readouterr().err
     assert [p.name for p in other.iterdir()] == [".lock"]
+
+
+def test_the_demos_command_writes_a_file_that_train_accepts(tmp_path, capsys):
+    out = tmp_path / "d.pt"
+    assert main(["demos", "--task", "goal", "--episodes", "1", "--out", str(out), "--no-progress"]) == 0
+    assert f"--set replay.seed_episodes={out}" in capsys.readouterr().out
+    env = resolve_config("sipp_replay", "arena", "goal", 0)["env"]
+    assert len(load_episodes(out, env)) == 1
+    assert main(["demos", "--task", "nowhere", "--out", str(tmp_path / "x.pt")]) == 2
+    assert "unknown task 'nowhere'" in capsys.readouterr().err
