@@ -145,8 +145,9 @@ def run_approach(run_dir: Path) -> dict | None:
     first = next((r["live_steps"] for r in rows if r["success_rate"] > 0), None)
     last = max(r["live_steps"] for r in rows)
     stretches = []
-    for k in range(math.ceil(last / APPROACH_STRETCH)):
-        low, high = k * APPROACH_STRETCH, (k + 1) * APPROACH_STRETCH
+    count = max(1, round(last / APPROACH_STRETCH))  # the steps past the budget's last 100k join its stretch
+    for k in range(count):
+        low, high = k * APPROACH_STRETCH, (k + 1) * APPROACH_STRETCH if k < count - 1 else math.inf
         part = [r for r in rows if low < r["live_steps"] <= high]
         if not any(r["new_episodes"] > 0 for r in part):  # e.g. the few steps past the budget's last 100k
             continue
@@ -154,7 +155,7 @@ def run_approach(run_dir: Path) -> dict | None:
         successes = sum(r["success_rate"] * r["new_episodes"] for r in part if not math.isnan(r["success_rate"]))
         highest = [r["episode_highest"] for r in part if not math.isnan(r["episode_highest"])]
         closest = [r["episode_closest"] for r in part if not math.isnan(r["episode_closest"])]
-        stretches.append({"until": min(high, last), "episodes": int(episodes), "successes": int(round(successes)),
+        stretches.append({"until": int(min(high, last)), "episodes": int(episodes), "successes": int(round(successes)),
                           "highest": max(highest) if highest else math.nan,
                           "closest": min(closest) if closest else math.nan,
                           "intrinsic_reward": _mean(r["intrinsic_reward"] for r in part)})
