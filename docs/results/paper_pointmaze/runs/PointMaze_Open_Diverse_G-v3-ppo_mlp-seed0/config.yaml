@@ -15,6 +15,7 @@ agent:
     epochs: 10
     minibatches: 32
     clip: 0.2
+    dual_clip: null
     value_clip: null
     vf_coef: 1.0
     ent_coef: 0.0
@@ -30,6 +31,8 @@ agent:
     ties: newest
     threshold: 0.0
     logp: current
+    action: sampled
+    seed_episodes: null
   rnd:
     enabled: false
     gamma_int: 0.99

@@ -2,6 +2,6 @@
 starts:
 - live_steps: 0
   iteration: 0
-  commit: 5a33eac9acb04741904758d8911491d3b60d75a5
+  commit: 6a2e3285e322ff8f2c2d449131878679b97dc6da
   dirty: false
-  time: 2026-12-25T00:26:56+0000
+  time: 2026-12-25T05:10:31+0000
