@@ -17,7 +17,8 @@ from sipp_pomdp.run.envs import EVAL_SEED_BASE, evaluation_seeds, training_seeds
 from sipp_pomdp.arena.env import ArenaEnv
 from sipp_pomdp.arena.scripted import WaypointController, task_route
 from sipp_pomdp.envs import resolve_arena
-from sipp_pomdp.run.evaluate import Approach, RandomPolicy, evaluate, format_result, summarize, wilson_interval
+from sipp_pomdp.run.approach import Approach
+from sipp_pomdp.run.evaluate import RandomPolicy, evaluate, format_result, summarize, wilson_interval
 
 
 @pytest.fixture(scope="module")

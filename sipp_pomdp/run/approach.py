@@ -7,6 +7,10 @@ import math
 import numpy as np
 
 
+#: the keys of ``Approach.result``: what an arena episode's last info carries (run/envs.py, EpisodeApproach)
+APPROACH_KEYS = ("closest_to_goal", "highest", "goal_height")
+
+
 class Approach:
     """How near one arena episode came to its goal, from the env's ``info`` at each step.
 

@@ -58,9 +58,9 @@ def make_env(env_config: dict, render_mode: str | None = None):
 
 class EpisodeApproach(gym.Wrapper):
     """How near each arena episode came to its goal, in the info of its last step: ``highest`` (the
-    agent base's greatest height) and ``closest_to_goal`` (its least distance to a good goal's base),
-    as evaluate's Approach measures them, so that training's metrics.csv shows a policy that climbs
-    or nears the goal without reaching it (goal on wall, issue 50)."""
+    agent base's greatest height), ``closest_to_goal`` (its least distance to a good goal's base) and
+    ``goal_height`` (run/approach.py), which evaluate reports and training's metrics.csv logs, so that
+    a policy that climbs or nears the goal without reaching it shows (goal on wall, issue 50)."""
 
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
@@ -72,8 +72,7 @@ class EpisodeApproach(gym.Wrapper):
         if self.approach is not None:
             self.approach.update(info)
             if terminated or truncated:
-                result = self.approach.result()
-                info = {**info, "highest": result["highest"], "closest_to_goal": result["closest_to_goal"]}
+                info = {**info, **self.approach.result()}
         return obs, reward, terminated, truncated, info
 
 

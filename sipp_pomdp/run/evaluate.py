@@ -27,7 +27,7 @@ from tqdm import tqdm
 from sipp_pomdp.arena.config import ArenaFileError, load_arena_config
 from sipp_pomdp.atari import make_atari_env
 from sipp_pomdp.files import atomic_write
-from sipp_pomdp.run.approach import Approach, tracks_approach
+from sipp_pomdp.run.approach import APPROACH_KEYS
 from sipp_pomdp.run.envs import evaluation_seeds, make_env_fns
 
 Z95 = 1.959963984540054
@@ -150,7 +150,6 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
     slot_episode = [-1] * len(envs)
     obs = [None] * len(envs)
     rngs = [None] * len(envs)
-    approach: list[Approach | None] = [None] * len(envs)
     returns = np.zeros(len(envs))
     lengths = np.zeros(len(envs), dtype=np.int64)
     next_episode = 0
@@ -163,8 +162,7 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
             policy.reset(i)
         slot_episode[i] = next_episode
         if next_episode < episodes:
-            obs[i], info = envs[i].reset(seed=seeds[next_episode])
-            approach[i] = Approach(info) if tracks_approach(info) else None
+            obs[i], _ = envs[i].reset(seed=seeds[next_episode])
             rngs[i] = np.random.default_rng(seeds[next_episode])
             returns[i], lengths[i] = 0.0, 0
         next_episode += 1
@@ -182,15 +180,14 @@ def evaluate(policy, env_config: dict, episodes: int, num_envs: int = 8, determi
                 obs[i], reward, terminated, truncated, info = envs[i].step(action if np.ndim(action) else int(action))
                 returns[i] += reward
                 lengths[i] += 1
-                if approach[i] is not None:
-                    approach[i].update(info)
                 if terminated or truncated:
                     results[slot_episode[i]] = {
                         "seed": seeds[slot_episode[i]], "return": float(returns[i]), "length": int(lengths[i]),
                         "success": bool(info["success"]) if "success" in info else None,
                         "passed": None if info.get("passed") is None else bool(info["passed"]),
                         "arena_index": None if info.get("arena_index") is None else int(info["arena_index"]),
-                        **(approach[i].result() if approach[i] is not None else {}),
+                        # how near it came, from the arena env's last info (run/envs.py, EpisodeApproach)
+                        **{k: info[k] for k in APPROACH_KEYS if k in info},
                     }
                     bar.update(1)
                     begin(i)
