@@ -14,6 +14,7 @@ env when they are loaded, so a file recorded for one env is never replayed in an
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import sys
 from pathlib import Path
@@ -63,9 +64,8 @@ def record_scripted(env_config: dict, episodes: int, first_seed: int = DEMO_SEED
                 if terminated or truncated:
                     break
             if info.get("success"):
-                episode = recorder.finish(terminated=terminated)
-                kept.append(Episode(frames=episode.frames.copy(), actions=episode.actions, rewards=episode.rewards,
-                                    terminated=episode.terminated))
+                episode = recorder.finish(terminated=terminated)  # its frames a view of the recorder's array
+                kept.append(dataclasses.replace(episode, frames=episode.frames.copy()))
                 seeds.append(seed)
             else:
                 failed += 1
@@ -98,12 +98,11 @@ def load_episodes(path, env_config: dict) -> list[Episode]:
         raise DemoError(f"replay.seed_episodes: {path} is not a demonstrations file ({exc})") from exc
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise DemoError(f"replay.seed_episodes: {path} is not a {FORMAT!r} file")
-    recorded = {k: v for k, v in data["env"].items()}
-    ours = dict(env_config)
-    differ = sorted(k for k in set(recorded) | set(ours) if recorded.get(k) != ours.get(k))
+    recorded = data["env"]
+    differ = sorted(k for k in set(recorded) | set(env_config) if recorded.get(k) != env_config.get(k))
     if differ:
         raise DemoError(f"replay.seed_episodes: {path} was recorded in another env: "
-                        + ", ".join(f"{k} {recorded.get(k)!r} there, {ours.get(k)!r} here" for k in differ))
+                        + ", ".join(f"{k} {recorded.get(k)!r} there, {env_config.get(k)!r} here" for k in differ))
     episodes = [episode_from_state(e) for e in data["episodes"]]
     if not episodes:
         raise DemoError(f"replay.seed_episodes: {path} holds no episodes")
