@@ -12,15 +12,13 @@ first seeds by seed number); the table says how many. Per-task P() stay in final
 from __future__ import annotations
 
 import json
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from sipp_pomdp.run.report.runs import ReportError
-from sipp_pomdp.run.report.stats import (BOOTSTRAP_RESAMPLES, CONFIDENCE, Summary, improvement_pairs,
-                                         seeded_numpy)
+from sipp_pomdp.run.report.stats import BOOTSTRAP_RESAMPLES, Summary, _interval, improvement_pairs
 from sipp_pomdp.run.report.tables import csv_text, fmt, markdown_table
 
 
@@ -73,7 +71,7 @@ def aggregate(summaries: list[Summary], random: dict[str, dict[str, float]], see
               ) -> tuple[list[Aggregate], list[AcrossTasks], dict[str, float], list[str]]:
     """-> (each agent's IQM of normalised scores, P(agent > baseline) over all tasks, (random_t, best_t) per
     task, notes: the agents and tasks left out, and why)."""
-    from rliable import library as rly, metrics  # here: ~1.4 s; --help imports this module
+    from rliable import metrics  # here: ~0.7 s of scipy; --help imports this module
 
     metric = {s.task: s.metric for s in summaries}
     tasks = list(metric)
@@ -105,26 +103,17 @@ def aggregate(summaries: list[Summary], random: dict[str, dict[str, float]], see
         span = np.array([best[t] for t in tasks]) - low
         return (m - low) / np.where(span > 0, span, 1.0)
 
-    out, pairs = [], []
-    with warnings.catch_warnings(), seeded_numpy(seed):
-        warnings.simplefilter("ignore")
-        scores = {a: normalised(m) for a, m in matrices.items()}
-        if scores:
-            points, intervals = rly.get_interval_estimates(
-                scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=BOOTSTRAP_RESAMPLES,
-                confidence_interval_size=CONFIDENCE, random_state=np.random.RandomState(seed))
-            for agent, m in scores.items():
-                out.append(Aggregate(agent, len(tasks), m.shape[0], float(points[agent][0]),
-                                     float(intervals[agent][0, 0]), float(intervals[agent][1, 0]), m))
-        for agent, baseline in improvement_pairs(list(matrices)):
-            key = f"P({agent} > {baseline})"
-            points, intervals = rly.get_interval_estimates(
-                {key: (matrices[agent], matrices[baseline])},
-                lambda x, y: np.array([metrics.probability_of_improvement(x, y)]), reps=BOOTSTRAP_RESAMPLES,
-                confidence_interval_size=CONFIDENCE, random_state=np.random.RandomState(seed))
-            pairs.append(AcrossTasks(key, float(points[key][0]), float(intervals[key][0, 0]),
-                                     float(intervals[key][1, 0]),
-                                     (matrices[agent].shape[0], matrices[baseline].shape[0])))
+    out = []
+    for agent, m in matrices.items():  # rliable's IQM and CI, as final.md's per task (stats._interval)
+        scores = normalised(m)
+        point, low, high = _interval({agent: scores}, metrics.aggregate_iqm, seed)
+        out.append(Aggregate(agent, len(tasks), m.shape[0], point, low, high, scores))
+    pairs = []
+    for agent, baseline in improvement_pairs(list(matrices)):
+        point, low, high = _interval({"pair": (matrices[agent], matrices[baseline])},
+                                     metrics.probability_of_improvement, seed)
+        pairs.append(AcrossTasks(f"P({agent} > {baseline})", point, low, high,
+                                 (matrices[agent].shape[0], matrices[baseline].shape[0])))
     return out, pairs, {t: (random[t], best[t]) for t in tasks}, notes
 
 
