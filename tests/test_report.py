@@ -536,3 +536,58 @@ def test_approach_table_counts_successes_and_the_climb_per_100k_live_steps(tmp_p
     assert rows[0]["first_success"] == "150000.0"
     assert float(rows[0]["intrinsic_reward"]) == pytest.approx(0.03) and float(rows[1]["intrinsic_reward"]) == 0.01
     assert "| wall | 150k | 100k | 8 | 0 | 2.00 | 6.00 | 0.0300 |" in (out / "approach.md").read_text()
+
+
+def test_by_splits_an_agents_runs_into_an_ablation_tables_rows(tmp_path, capsys):
+    """Figure 11's ablation: REPLAY's runs at three epsilons, the 0.3 ones from the main grid."""
+    steps = [1000, 2000]
+    finals = {0.1: [1.0, 2.0, 3.0], 0.3: [10.0, 11.0, 12.0], 0.5: [20.0, 21.0, 22.0]}
+    for prob, values in finals.items():
+        for seed, final in enumerate(values):
+            run = make_run(tmp_path / "runs", f"eps{prob}-s{seed}", "PointMaze_Medium_Diverse_GR-v3",
+                           "sipp_replay_mlp", seed, steps, [0.0, final], kind="gym")
+            config = yaml.safe_load((run / "config.yaml").read_text())
+            config["agent"]["replay"] = {"enabled": True, "prob": prob}
+            (run / "config.yaml").write_text(yaml.safe_dump(config))
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out), "--by", "replay.prob"]) == 0
+    rows = {r["agent"]: r for r in read_csv(out / "final.csv")}
+    assert set(rows) == {f"sipp_replay_mlp replay.prob={p}" for p in finals}
+    for prob, values in finals.items():
+        assert float(rows[f"sipp_replay_mlp replay.prob={prob}"]["mean"]) == pytest.approx(np.mean(values))
+    # the full key works as well; a key a run lacks names the file and the key
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out), "--by", "agent.replay.prob"]) == 0
+    capsys.readouterr()
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out), "--by", "match.prob"]) == 2
+    err = capsys.readouterr().err
+    assert "config.yaml: --by match.prob: no agent.match in this run's config" in err
+
+
+def test_priority_table_shows_flat_priorities_and_a_stale_stored_episode(tmp_path):
+    """Issue 47: where MATCH does not win, say why from its diagnostics."""
+    run = make_run(tmp_path / "runs", "Hopper-v4-sipp_match-seed0", "Hopper-v4", "sipp_match", 0,
+                   [1000 * k for k in range(1, 9)], [10.0] * 8, kind="gym")
+    rows = read_csv(run / "metrics.csv")
+    stored = [5, 8, 8, 9, 9, 9, 9, 9]  # replaced at rows 2 and 4 (and first stored at row 1), then stale
+    for k, row in enumerate(rows):
+        row.update(iteration=k + 1, wall_time=2.0 * (k + 1), priority_epochs=0.2 if k % 2 else 0.0,
+                   priority_ess=0.9, match_return=stored[k], match_age=1000 * (k + 1), match_ot_cost=0.1,
+                   match_sinkhorn_iters=50, match_sinkhorn_seconds=0.5)
+    with open(run / "metrics.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    make_run(tmp_path / "runs", "Hopper-v4-ppo_mlp-seed0", "Hopper-v4", "ppo_mlp", 0, [1000, 2000], [1.0, 2.0],
+             kind="gym")  # no priority columns: not in the table
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
+    table = read_csv(out / "priority.csv")
+    assert [r["run"] for r in table] == ["Hopper-v4-sipp_match-seed0"] * 4  # 4 stretches of 2 rows
+    assert [int(float(r["replaced"])) for r in table] == [1, 2, 0, 0]
+    assert [float(r["stored_return"]) for r in table] == [8, 9, 9, 9]
+    for r in table:
+        assert float(r["priority_epochs"]) == pytest.approx(0.1)
+        assert float(r["ess"]) == pytest.approx(0.9)
+        assert float(r["live_return"]) == pytest.approx(10.0)
+        assert float(r["sinkhorn_share"]) == pytest.approx(0.5 * 2 / 4.0)  # 2 rollouts, 4 s of wall time
+    assert "Hopper-v4-sipp_match-seed0" in (out / "priority.md").read_text()

@@ -29,6 +29,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="`evaluate random --output` files (or folders of them), one per task: adds "
                              "aggregate.md/.csv, across tasks the IQM of normalised scores (random = 0, the "
                              "best run = 1) and P(agent > baseline) over all tasks, with rliable")
+    parser.add_argument("--by", action="append", default=[], metavar="KEY",
+                        help="split each agent's runs by the value of this config key as trained, e.g. "
+                             "replay.prob: the rows of an ablation's table (repeatable)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -48,7 +51,12 @@ def run(args: argparse.Namespace) -> int:
         print("report: --random takes arena and state-based runs; --atari compares with the paper's table",
               file=sys.stderr)
         return 2
-    make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom, random=args.random)
+    if args.by and args.atari:
+        print("report: --by splits arena and state-based runs; --atari compares RND with RND+SIPP per game",
+              file=sys.stderr)
+        return 2
+    make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom, random=args.random,
+                                                                    by=tuple(args.by))
     try:
         written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
     except ReportError as exc:

@@ -17,6 +17,13 @@ stretches split its logged live steps into ``STRETCHES`` equal parts):
 - ``goals held``: on a multi-goal env (PointMaze), the distinct goal cells of the stored episodes at
   the stretch's last row.
 
+``priority_tables`` gives, for runs whose minibatches are drawn by priority (MATCH, PER-PPO),
+whether the priorities could matter and, for MATCH, whether its stored episode kept up: the share
+of epochs drawn by priority, the draw's effective sample size (near 1 = flat priorities), the stored
+episode's return beside the live return, how often it was replaced and its age (a stale episode
+is one that stops being replaced while the live return passes it), the rollout's transport cost
+to it, and Sinkhorn's iterations and share of the wall time (``priority.md``, ``priority.csv``).
+
 ``approach_tables`` gives, for arena runs, what a task no run solves still shows per 100k live
 steps: the successes and the first, how high the episodes climbed, how near they came, and with
 RND the intrinsic reward (``approach.md``, ``approach.csv``).
@@ -68,11 +75,7 @@ def run_diagnostics(run_dir: Path) -> dict | None:
     first = next((r["live_steps"] for r in rows if r["buffer_size"] > 0), None)
     last_step = rows[-1]["live_steps"]
     stretches = []
-    for k in range(STRETCHES):
-        low, high = last_step * k / STRETCHES, last_step * (k + 1) / STRETCHES
-        part = [r for r in rows if low < r["live_steps"] <= high or (k == 0 and r["live_steps"] <= high)]
-        if not part:
-            continue
+    for high, part in _stretches(rows):
         completed = sum(r["replays_completed"] for r in part if not math.isnan(r["replays_completed"]))
         rewarded = sum(r["replay_reward_per_episode"] * r["replays_completed"] for r in part
                        if r["replays_completed"] > 0 and not math.isnan(r["replay_reward_per_episode"]))
@@ -85,6 +88,16 @@ def run_diagnostics(run_dir: Path) -> dict | None:
             "replay_logp": _mean(r["replay_logp"] for r in part), "goals_held": part[-1]["buffer_goals"],
         })
     return {"first_stored": first, "last_step": last_step, "stretches": stretches}
+
+
+def _stretches(rows: list[dict]):
+    """(end, rows) of each of STRETCHES equal parts of a run's logged live steps that holds a row."""
+    last_step = rows[-1]["live_steps"]
+    for k in range(STRETCHES):
+        low, high = last_step * k / STRETCHES, last_step * (k + 1) / STRETCHES
+        part = [r for r in rows if low < r["live_steps"] <= high or (k == 0 and r["live_steps"] <= high)]
+        if part:
+            yield high, part
 
 
 def _f(x: float, digits: int = 2) -> str:
@@ -183,4 +196,72 @@ def approach_tables(runs) -> tuple[str, str] | None:
            "succeeded; highest: the greatest height (arena units) any of them climbed; nearest: the least "
            "distance any came to a goal; intrinsic reward: RND's mean raw reward per step (the predictor's error "
            "before normalisation), where the run has it."]
+    return "\n".join(md) + "\n", _csv(csv_rows)
+
+
+PRIORITY_NEEDED = ("live_steps", "iteration", "wall_time", "episode_return", "new_episodes", "priority_epochs",
+                   "priority_ess")
+MATCH_COLUMNS = ("match_return", "match_age", "match_ot_cost", "match_sinkhorn_iters", "match_sinkhorn_seconds")
+
+
+def run_priority(run_dir: Path) -> dict | None:
+    """One prioritised run's draw and, for MATCH, its stored episode per stretch; None without the
+    priority columns or with no row that drew by priority."""
+    rows = _read(Path(run_dir) / "metrics.csv", PRIORITY_NEEDED, MATCH_COLUMNS)
+    if rows is None:
+        return None
+    rows = [r for r in rows if not math.isnan(r["live_steps"]) and not math.isnan(r["priority_ess"])]
+    if not rows:
+        return None
+    stretches, before = [], None  # before: the previous stretch's last row
+    for high, part in _stretches(rows):
+        episodes = sum(r["new_episodes"] for r in part if r["new_episodes"] > 0 and not math.isnan(r["episode_return"]))
+        live = (sum(r["episode_return"] * r["new_episodes"] for r in part
+                    if r["new_episodes"] > 0 and not math.isnan(r["episode_return"])) / episodes
+                if episodes else math.nan)
+        stored = [r["match_return"] for r in ([before] if before else []) + part if not math.isnan(r["match_return"])]
+        replaced = sum(b > a for a, b in zip(stored, stored[1:])) + (0 if before else min(len(stored), 1))
+        start = before or {"iteration": 0.0, "wall_time": 0.0}
+        iterations = part[-1]["iteration"] - start["iteration"]
+        seconds = part[-1]["wall_time"] - start["wall_time"]
+        sinkhorn = _mean(r["match_sinkhorn_seconds"] for r in part)
+        stretches.append({
+            "until": high, "priority_epochs": _mean(r["priority_epochs"] for r in part),
+            "ess": _mean(r["priority_ess"] for r in part), "live_return": live,
+            "stored_return": part[-1]["match_return"], "replaced": replaced if stored else math.nan,
+            "stored_age": part[-1]["match_age"], "ot_cost": _mean(r["match_ot_cost"] for r in part),
+            "sinkhorn_iters": _mean(r["match_sinkhorn_iters"] for r in part),
+            "sinkhorn_share": sinkhorn * iterations / seconds if seconds > 0 and not math.isnan(sinkhorn) else math.nan,
+        })
+        before = part[-1]
+    return {"match": any(not math.isnan(r["match_return"]) for r in rows), "stretches": stretches}
+
+
+def priority_tables(runs) -> tuple[str, str] | None:
+    """(priority.md, priority.csv) for the runs that drew minibatches by priority (MATCH, PER-PPO); else None."""
+    found = [(run, d) for run in runs if (d := run_priority(run.path)) is not None]
+    if not found:
+        return None
+    md = ["| run | until | epochs by priority | ESS / n | live return | stored return | replaced | stored age "
+          "| OT cost | Sinkhorn iterations | Sinkhorn share of time |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
+    keys = ["until", "priority_epochs", "ess", "live_return", "stored_return", "replaced", "stored_age", "ot_cost",
+            "sinkhorn_iters", "sinkhorn_share"]
+    csv_rows = [["run", "task", "agent", "seed"] + keys]
+    for run, d in found:
+        for k, s in enumerate(d["stretches"]):
+            replaced = "–" if math.isnan(s["replaced"]) else str(int(s["replaced"]))
+            md.append(f"| {run.path.name if k == 0 else ''} | {_steps(s['until'])} | {_f(s['priority_epochs'])} | "
+                      f"{_f(s['ess'])} | {_f(s['live_return'], 1)} | {_f(s['stored_return'], 1)} | {replaced} | "
+                      f"{_f(s['stored_age'], 0)} | {_f(s['ot_cost'], 3)} | {_f(s['sinkhorn_iters'], 0)} | "
+                      f"{_f(s['sinkhorn_share'])} |")
+            csv_rows.append([run.path.name, run.task, run.agent, run.seed] + [s[k] for k in keys])
+    md += ["", f"Each run's logged live steps in {STRETCHES} equal stretches (`until`: the stretch's end). epochs by "
+           "priority: the share of update epochs whose minibatches were drawn by priority (xi on average); ESS / n: "
+           "the draw's effective sample size 1 / sum p^2 over the rollout's n states, averaged (1 = flat priorities, "
+           "uniform; 1/n = one state). MATCH only: live return, the mean return of the live episodes that finished "
+           "in the stretch; stored return, the stored episode's at the stretch's end; replaced, how many times a "
+           "higher return replaced it in the stretch; stored age, live steps since it was stored; OT cost, the "
+           "rollout's mean transport cost to it (in [0, 2]); Sinkhorn's mean iterations per rollout, and its time "
+           "as a share of the stretch's wall time (DESIGN.md's budget: under 0.2)."]
     return "\n".join(md) + "\n", _csv(csv_rows)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from sipp_pomdp.run.diagnostics import approach_tables, diagnostics_tables
+from sipp_pomdp.run.diagnostics import approach_tables, diagnostics_tables, priority_tables
 from sipp_pomdp.run.report.aggregate import aggregate, aggregate_csv, aggregate_markdown, read_random_scores
 from sipp_pomdp.run.report.efficiency import efficiencies
 from sipp_pomdp.run.report.plots import plot_curves, plot_performance_profiles
@@ -18,15 +18,16 @@ from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
                 grid_points: int = 200, final_fraction: float = 0.1, zoom: float | None = None,
-                random: list[str | Path] | None = None) -> list[Path]:
+                random: list[str | Path] | None = None, by: tuple[str, ...] = ()) -> list[Path]:
     """Curves (curves.png/.svg, and with ``zoom`` curves_to_<zoom>.png/.svg over the live steps up
     to it: only the plot is cut, not the tables), tables (final.md, final.csv, runs.csv), sample efficiency
     (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
     final.md, improvement.csv, and on the AUC in efficiency.md, efficiency_improvement.csv) and
     performance profiles (profiles.png/.svg) in `out`. With ``random`` (``evaluate random --output``
-    files or folders of them), across tasks too: aggregate.md and .csv (aggregate.py)."""
+    files or folders of them), across tasks too: aggregate.md and .csv (aggregate.py). With ``by``
+    (config keys), each agent's runs are split by those keys' values: an ablation's table."""
     out = Path(out)
-    runs = load_runs(run_dirs)
+    runs = load_runs(run_dirs, tuple(by))
     groups = group_runs(runs)
     summaries = [summarize(task, agent, members, final_fraction) for (task, agent), members in groups.items()]
     found = improvements(summaries)
@@ -58,6 +59,9 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
     replay = diagnostics_tables(runs)  # REPLAY's own numbers, for the runs that have it
     if replay is not None:
         outputs += [("replay.md", replay[0]), ("replay.csv", replay[1])]
+    priority = priority_tables(runs)  # MATCH and PER-PPO: flat priorities, or a stale stored episode?
+    if priority is not None:
+        outputs += [("priority.md", priority[0]), ("priority.csv", priority[1])]
     approach = approach_tables(runs)  # arena runs: successes, climb and approach per 100k live steps
     if approach is not None:
         outputs += [("approach.md", approach[0]), ("approach.csv", approach[1])]

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from sipp_pomdp.agent.config import ConfigError, ReplayConfig
+from sipp_pomdp.agent.config import AGENT_SECTIONS, ConfigError, ReplayConfig
 from sipp_pomdp.atari import game_name
 from sipp_pomdp.run import provenance
 from sipp_pomdp.run.config import ENV_KINDS
@@ -89,12 +89,13 @@ class RunNotReady(ReportError):
     """A run that has logged nothing to plot yet (no row, or no finished episode)."""
 
 
-def load_runs(run_dirs) -> list:
-    """Every run under ``run_dirs``; runs with nothing to plot yet are skipped with a note."""
+def load_runs(run_dirs, by: tuple[str, ...] = ()) -> list:
+    """Every run under ``run_dirs``; runs with nothing to plot yet are skipped with a note.
+    ``by``: config keys whose values split an agent's runs into groups (``load_run``)."""
     runs = []
     for path in find_run_dirs(run_dirs):
         try:
-            runs.append(load_run(path))
+            runs.append(load_run(path, by))
         except RunNotReady as exc:
             print(f"report: skipping {path}: {exc}", file=sys.stderr)
     if not runs:
@@ -102,8 +103,10 @@ def load_runs(run_dirs) -> list:
     return runs
 
 
-def load_run(path: str | Path) -> Run:
-    """Read one run directory's config.yaml and metrics.csv."""
+def load_run(path: str | Path, by: tuple[str, ...] = ()) -> Run:
+    """Read one run directory's config.yaml and metrics.csv. Each key of ``by`` (a config key as
+    ``--set`` spells it, e.g. ``replay.prob``) adds its value as trained to the run's agent label,
+    "sipp_replay_mlp replay.prob=0.1", so that an ablation's settings become the table's rows."""
     path = Path(path)
     config_path, metrics_path = path / "config.yaml", path / "metrics.csv"
     for p in (config_path, metrics_path):
@@ -141,7 +144,7 @@ def load_run(path: str | Path) -> Run:
         path=path,
         env_kind=env_kind,
         task=_task_name(env_kind, env_name),
-        agent=agent_name,
+        agent=" ".join([agent_name] + [f"{key}={_config_value(config, key, config_path)}" for key in by]),
         seed=config.get("seed"),
         metric=metric,
         steps=steps[order],
@@ -152,6 +155,21 @@ def load_run(path: str | Path) -> Run:
         replay=replay_rules(agent),
         precision=str((config.get("train") or {}).get("precision", "unknown")),
     )
+
+
+def _config_value(config: dict, key: str, config_path: Path):
+    """The value at ``key`` ('replay.prob', 'agent.replay.prob', 'train.precision') in a resolved config."""
+    path = [p for p in key.split(".") if p]
+    if path and path[0] in AGENT_SECTIONS:
+        path = ["agent"] + path
+    node = config
+    for depth, part in enumerate(path):
+        if not isinstance(node, dict) or part not in node:
+            raise ReportError(f"{config_path}: --by {key}: no {'.'.join(path[:depth + 1])} in this run's config")
+        node = node[part]
+    if isinstance(node, dict):
+        raise ReportError(f"{config_path}: --by {key}: a section, not a value; name one of its fields")
+    return "null" if node is None else str(node).lower() if isinstance(node, bool) else node
 
 
 def replay_rules(agent: dict) -> str:
