@@ -568,7 +568,7 @@ def test_priority_table_shows_flat_priorities_and_a_stale_stored_episode(tmp_pat
     run = make_run(tmp_path / "runs", "Hopper-v4-sipp_match-seed0", "Hopper-v4", "sipp_match", 0,
                    [1000 * k for k in range(1, 9)], [10.0] * 8, kind="gym")
     rows = read_csv(run / "metrics.csv")
-    stored = [5, 8, 8, 9, 9, 9, 9, 9]  # replaced at rows 2 and 4 (and first stored at row 1), then stale
+    stored = [5, 8, 8, 9, 9, 9, 9, 9]  # first stored by row 1, replaced at rows 2 and 4, then stale
     for k, row in enumerate(rows):
         row.update(iteration=k + 1, wall_time=2.0 * (k + 1), priority_epochs=0.2 if k % 2 else 0.0,
                    priority_ess=0.9, match_return=stored[k], match_age=1000 * (k + 1), match_ot_cost=0.1,
@@ -583,7 +583,7 @@ def test_priority_table_shows_flat_priorities_and_a_stale_stored_episode(tmp_pat
     assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0
     table = read_csv(out / "priority.csv")
     assert [r["run"] for r in table] == ["Hopper-v4-sipp_match-seed0"] * 4  # 4 stretches of 2 rows
-    assert [int(float(r["replaced"])) for r in table] == [1, 2, 0, 0]
+    assert [int(float(r["replaced"])) for r in table] == [1, 1, 0, 0]
     assert [float(r["stored_return"]) for r in table] == [8, 9, 9, 9]
     for r in table:
         assert float(r["priority_epochs"]) == pytest.approx(0.1)

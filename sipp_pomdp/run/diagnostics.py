@@ -220,7 +220,7 @@ def run_priority(run_dir: Path) -> dict | None:
                     if r["new_episodes"] > 0 and not math.isnan(r["episode_return"])) / episodes
                 if episodes else math.nan)
         stored = [r["match_return"] for r in ([before] if before else []) + part if not math.isnan(r["match_return"])]
-        replaced = sum(b > a for a, b in zip(stored, stored[1:])) + (0 if before else min(len(stored), 1))
+        replaced = sum(b > a for a, b in zip(stored, stored[1:]))  # the first episode stored replaces none
         start = before or {"iteration": 0.0, "wall_time": 0.0}
         iterations = part[-1]["iteration"] - start["iteration"]
         seconds = part[-1]["wall_time"] - start["wall_time"]

@@ -40,6 +40,11 @@ How the numbers are made, so a reader can check them:
   episodes first reached 0.5 and 0.9; across seeds the AUC's mean, std and IQM, and the
   probability of improvement on it. On a task every agent learns, the final values tie at the
   ceiling while these still differ.
+- **Diagnostics** (``run.diagnostics``): REPLAY's (``replay.md``), the prioritised draws' of MATCH
+  and PER-PPO (``priority.md``: flat priorities, or a stale stored episode?) and the arena runs'
+  approach to the goal (``approach.md``), each with its CSV.
+- ``--by KEY``: each agent's runs split by a config key's value as trained, one row per value:
+  an ablation's table.
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures
   quoted from the paper, and one learning-curve plot per game, with frames
   (live steps x 4, the frame-skip) on the x-axis.
