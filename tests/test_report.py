@@ -591,3 +591,24 @@ def test_priority_table_shows_flat_priorities_and_a_stale_stored_episode(tmp_pat
         assert float(r["live_return"]) == pytest.approx(10.0)
         assert float(r["sinkhorn_share"]) == pytest.approx(0.5 * 2 / 4.0)  # 2 rollouts, 4 s of wall time
     assert "Hopper-v4-sipp_match-seed0" in (out / "priority.md").read_text()
+
+
+def test_tasks_table_puts_random_finals_aucs_and_both_probabilities_on_one_row(tmp_path):
+    """Issue 49's five-task table: per task the random rate, both agents' final and AUC, and P() on each."""
+    import json
+
+    steps = [1000, 2000, 3000, 4000]
+    curves = {"ppo": [[0.0, 0.2, 0.4, 0.4]] * 3, "sipp_replay": [[0.5, 1.0, 1.0, 1.0]] * 3}
+    for agent, runs in curves.items():
+        for seed, values in enumerate(runs):
+            make_run(tmp_path / "runs", f"goal-{agent}-{seed}", "goal", agent, seed, steps, values)
+    (tmp_path / "random.json").write_text(json.dumps(
+        {"summary": {"env": "goal", "mean_return": 0.3, "success_rate": 0.25}, "episodes": []}))
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out), "--random", str(tmp_path / "random.json")]) == 0
+    (row,) = read_csv(out / "tasks.csv")
+    assert (row["task"], row["agent"], row["baseline"], float(row["random"])) == ("goal", "sipp_replay", "ppo", 0.25)
+    assert float(row["agent_final"]) == pytest.approx(1.0) and float(row["baseline_final"]) == pytest.approx(0.4)
+    assert float(row["agent_auc"]) > float(row["baseline_auc"])
+    assert float(row["p_final"]) == 1.0 and float(row["p_auc"]) == 1.0
+    assert "| goal | 0.250 | sipp_replay vs ppo |" in (out / "tasks.md").read_text()

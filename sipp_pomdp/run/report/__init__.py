@@ -40,6 +40,8 @@ How the numbers are made, so a reader can check them:
   episodes first reached 0.5 and 0.9; across seeds the AUC's mean, std and IQM, and the
   probability of improvement on it. On a task every agent learns, the final values tie at the
   ceiling while these still differ.
+- **Per task** (``tasks.md``, ``tasks.csv``): one row per task and compared pair, with the random
+  policy's value (``--random``), both agents' final value and AUC, and P() on each.
 - **Diagnostics** (``run.diagnostics``): REPLAY's (``replay.md``), the prioritised draws' of MATCH
   and PER-PPO (``priority.md``: flat priorities, or a stale stored episode?) and the arena runs'
   approach to the goal (``approach.md``), each with its CSV.

@@ -13,7 +13,7 @@ from sipp_pomdp.run.report.runs import group_runs, load_runs
 from sipp_pomdp.run.report.stats import improvements, summarize
 from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table_markdown, final_table_csv,
                                           final_table_markdown, improvements_csv, improvements_markdown,
-                                          format_steps, runs_table_csv, trained_with_markdown, write_texts)
+                                          format_steps, runs_table_csv, tasks_table, trained_with_markdown, write_texts)
 
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
@@ -47,8 +47,11 @@ def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int 
          + improvements_markdown(faster, "Probability of improvement on the AUC", "has a larger AUC")),
         ("efficiency.csv", efficiency_table_csv(efficiency)),
     ]
+    scores = read_random_scores(random) if random else None
+    per_task = tasks_table(summaries, found, efficiency, faster, scores)
+    if per_task is not None:  # one row per task and pair: random, finals, AUCs and both P()
+        outputs += [("tasks.md", per_task[0]), ("tasks.csv", per_task[1])]
     if random:
-        scores = read_random_scores(random)
         found_all, pairs, bounds, notes = aggregate(summaries, scores)
         outputs += [("aggregate.md", aggregate_markdown(found_all, pairs, bounds, notes)),
                     ("aggregate.csv", aggregate_csv(found_all, pairs))]

@@ -195,3 +195,52 @@ def write_texts(out: Path, outputs: list[tuple[str, str]]) -> list[Path]:
         atomic_write(out / name, text)
         written.append(out / name)
     return written
+
+
+def _value_cell(s: Summary | None, digits: int) -> str:
+    """The IQM with its CI from 3 seeds, else the mean with its seed count."""
+    if s is None:
+        return "–"
+    if s.iqm is not None:
+        return _iqm_cell(s, digits)
+    return f"{fmt(s.mean, digits)} (mean of {len(s.finals)})"
+
+
+def _p_cell(imp: Improvement | None) -> str:
+    return "–" if imp is None else f"{imp.probability:.2f} [{imp.low:.2f}, {imp.high:.2f}]"
+
+
+def tasks_table(summaries: list[Summary], found: list[Improvement], efficiency: list[Efficiency],
+                faster: list[Improvement], random: dict[str, dict[str, float]] | None) -> tuple[str, str] | None:
+    """(tasks.md, tasks.csv): one row per task and compared pair, everything a reader of one task
+    wants side by side (issue 49's five-task table): the random policy's value, both agents' final
+    value and AUC, and P(agent > baseline) on each. None where no pair was compared."""
+    if not found:
+        return None
+    final = {(s.task, s.agent): s for s in summaries}
+    auc = {(e.auc.task, e.auc.agent): e.auc for e in efficiency}
+    p_auc = {(i.task, i.agent, i.baseline): i for i in faster}
+    md_rows, csv_rows = [], []
+    for imp in found:
+        a, b = final[(imp.task, imp.agent)], final[(imp.task, imp.baseline)]
+        d = _digits(a.metric)
+        rand = (random or {}).get(imp.task, {}).get(a.metric)
+        on_auc = p_auc.get((imp.task, imp.agent, imp.baseline))
+        auc_a, auc_b = auc.get((imp.task, imp.agent)), auc.get((imp.task, imp.baseline))
+        md_rows.append([imp.task, fmt(rand, d), f"{imp.agent} vs {imp.baseline}", _value_cell(a, d), _value_cell(b, d),
+                        _value_cell(auc_a, d), _value_cell(auc_b, d), _p_cell(imp), _p_cell(on_auc)])
+        csv_rows.append([imp.task, a.metric, "" if rand is None else rand, imp.agent, imp.baseline,
+                         a.iqm if a.iqm is not None else a.mean, b.iqm if b.iqm is not None else b.mean,
+                         "" if auc_a is None else (auc_a.iqm if auc_a.iqm is not None else auc_a.mean),
+                         "" if auc_b is None else (auc_b.iqm if auc_b.iqm is not None else auc_b.mean),
+                         imp.probability, imp.low, imp.high,
+                         *(("", "", "") if on_auc is None else (on_auc.probability, on_auc.low, on_auc.high))])
+    md = markdown_table(
+        ["task", "random", "agent vs baseline", "agent final", "baseline final", "agent AUC", "baseline AUC",
+         "P(agent > baseline), final", "P(agent > baseline), AUC"], md_rows,
+        ["final and AUC as in final.md and efficiency.md: the IQM with its 95% stratified-bootstrap CI over "
+         "seeds (3+ seeds), else the mean; random: a uniform random policy's value (`--random`; – where not "
+         "given); P(): rliable's probability of improvement with its 95% CI, descriptive on one task."])
+    header = ["task", "metric", "random", "agent", "baseline", "agent_final", "baseline_final", "agent_auc",
+              "baseline_auc", "p_final", "p_final_low", "p_final_high", "p_auc", "p_auc_low", "p_auc_high"]
+    return md, csv_text(header, csv_rows)
