@@ -612,3 +612,36 @@ def test_tasks_table_puts_random_finals_aucs_and_both_probabilities_on_one_row(t
     assert float(row["agent_auc"]) > float(row["baseline_auc"])
     assert float(row["p_final"]) == 1.0 and float(row["p_auc"]) == 1.0
     assert "| goal | 0.250 | sipp_replay vs ppo |" in (out / "tasks.md").read_text()
+
+
+def test_metric_reports_pointmazes_success_instead_of_its_return(tmp_path, capsys):
+    """Issue 48 asks for PointMaze's curves and finals of success beside those of return."""
+    steps = [1000, 2000]
+    for seed, (ret, success) in enumerate([(100.0, 0.5), (200.0, 1.0)]):
+        make_run(tmp_path / "runs", f"maze{seed}", "PointMaze_Open_Diverse_G-v3", "ppo_mlp", seed, steps,
+                 [ret, ret], kind="gym")
+        path = tmp_path / "runs" / f"maze{seed}" / "metrics.csv"
+        rows = read_csv(path)
+        for row in rows:
+            row["success_rate"] = success
+        with open(path, "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out), "--metric", "success_rate"]) == 0
+    (row,) = read_csv(out / "final.csv")
+    assert row["metric"] == "success_rate" and float(row["mean"]) == pytest.approx(0.75)
+    assert main(["report", str(tmp_path / "runs"), "--out", str(out)]) == 0  # the return, by default
+    (row,) = read_csv(out / "final.csv")
+    assert row["metric"] == "episode_return" and float(row["mean"]) == pytest.approx(150.0)
+    # an env that reports no success (MuJoCo) says so instead of reporting nothing
+    hopper = make_run(tmp_path / "mujoco", "hopper", "Hopper-v4", "ppo_mlp", 0, steps, [1.0, 2.0], kind="gym")
+    rows = read_csv(hopper / "metrics.csv")
+    with open(hopper / "metrics.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows([{**row, "success_rate": ""} for row in rows])
+    capsys.readouterr()
+    assert main(["report", str(tmp_path / "mujoco"), "--out", str(out), "--metric", "success_rate"]) == 2
+    assert "column 'success_rate' is empty though episodes finished" in capsys.readouterr().err

@@ -9,6 +9,8 @@ from pathlib import Path
 
 from sipp_pomdp.run.report import ReportError, make_atari_report, make_report
 
+METRICS = ("success_rate", "episode_return")
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("runs", nargs="+", metavar="RUN_DIR",
@@ -32,6 +34,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--by", action="append", default=[], metavar="KEY",
                         help="split each agent's runs by the value of this config key as trained, e.g. "
                              "replay.prob: the rows of an ablation's table (repeatable)")
+    parser.add_argument("--metric", choices=METRICS, default=None,
+                        help="the metrics.csv column to report (default: success_rate on arenas, episode_return "
+                             "elsewhere); e.g. success_rate for PointMaze's success curves and tables")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -51,12 +56,13 @@ def run(args: argparse.Namespace) -> int:
         print("report: --random takes arena and state-based runs; --atari compares with the paper's table",
               file=sys.stderr)
         return 2
-    if args.by and args.atari:
-        print("report: --by splits arena and state-based runs; --atari compares RND with RND+SIPP per game",
+    if (args.by or args.metric) and args.atari:
+        print("report: --by and --metric take arena and state-based runs; --atari compares RND with RND+SIPP "
+              "per game on its score",
               file=sys.stderr)
         return 2
     make = make_atari_report if args.atari else functools.partial(make_report, zoom=args.zoom, random=args.random,
-                                                                    by=tuple(args.by))
+                                                                    by=tuple(args.by), metric=args.metric)
     try:
         written = make(args.runs, args.out, args.smooth, args.grid_points, args.final_fraction)
     except ReportError as exc:

@@ -45,6 +45,7 @@ How the numbers are made, so a reader can check them:
 - **Diagnostics** (``run.diagnostics``): REPLAY's (``replay.md``), the prioritised draws' of MATCH
   and PER-PPO (``priority.md``: flat priorities, or a stale stored episode?) and the arena runs'
   approach to the goal (``approach.md``), each with its CSV.
+- ``--metric COLUMN``: report ``success_rate`` or ``episode_return`` instead of the env kind's own.
 - ``--by KEY``: each agent's runs split by a config key's value as trained, one row per value:
   an ablation's table.
 - ``--atari``: per game, the RND and RND+SIPP final scores beside the figures

@@ -18,16 +18,18 @@ from sipp_pomdp.run.report.tables import (efficiency_table_csv, efficiency_table
 
 def make_report(run_dirs: list[str | Path], out: str | Path, smooth_window: int = 1,
                 grid_points: int = 200, final_fraction: float = 0.1, zoom: float | None = None,
-                random: list[str | Path] | None = None, by: tuple[str, ...] = ()) -> list[Path]:
+                random: list[str | Path] | None = None, by: tuple[str, ...] = (),
+                metric: str | None = None) -> list[Path]:
     """Curves (curves.png/.svg, and with ``zoom`` curves_to_<zoom>.png/.svg over the live steps up
     to it: only the plot is cut, not the tables), tables (final.md, final.csv, runs.csv), sample efficiency
     (efficiency.md, efficiency.csv), and where the runs allow, the probability of improvement (in
     final.md, improvement.csv, and on the AUC in efficiency.md, efficiency_improvement.csv) and
     performance profiles (profiles.png/.svg) in `out`. With ``random`` (``evaluate random --output``
     files or folders of them), across tasks too: aggregate.md and .csv (aggregate.py). With ``by``
-    (config keys), each agent's runs are split by those keys' values: an ablation's table."""
+    (config keys), each agent's runs are split by those keys' values: an ablation's table. ``metric``
+    reports that metrics.csv column instead of the env kind's own (success_rate on PointMaze)."""
     out = Path(out)
-    runs = load_runs(run_dirs, tuple(by))
+    runs = load_runs(run_dirs, tuple(by), metric)
     groups = group_runs(runs)
     summaries = [summarize(task, agent, members, final_fraction) for (task, agent), members in groups.items()]
     found = improvements(summaries)

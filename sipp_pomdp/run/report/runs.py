@@ -89,13 +89,14 @@ class RunNotReady(ReportError):
     """A run that has logged nothing to plot yet (no row, or no finished episode)."""
 
 
-def load_runs(run_dirs, by: tuple[str, ...] = ()) -> list:
+def load_runs(run_dirs, by: tuple[str, ...] = (), metric: str | None = None) -> list:
     """Every run under ``run_dirs``; runs with nothing to plot yet are skipped with a note.
-    ``by``: config keys whose values split an agent's runs into groups (``load_run``)."""
+    ``by``: config keys whose values split an agent's runs into groups; ``metric``: the column to
+    report instead of the env kind's own (``load_run``)."""
     runs = []
     for path in find_run_dirs(run_dirs):
         try:
-            runs.append(load_run(path, by))
+            runs.append(load_run(path, by, metric))
         except RunNotReady as exc:
             print(f"report: skipping {path}: {exc}", file=sys.stderr)
     if not runs:
@@ -103,10 +104,12 @@ def load_runs(run_dirs, by: tuple[str, ...] = ()) -> list:
     return runs
 
 
-def load_run(path: str | Path, by: tuple[str, ...] = ()) -> Run:
+def load_run(path: str | Path, by: tuple[str, ...] = (), metric: str | None = None) -> Run:
     """Read one run directory's config.yaml and metrics.csv. Each key of ``by`` (a config key as
     ``--set`` spells it, e.g. ``replay.prob``) adds its value as trained to the run's agent label,
-    "sipp_replay_mlp replay.prob=0.1", so that an ablation's settings become the table's rows."""
+    "sipp_replay_mlp replay.prob=0.1", so that an ablation's settings become the table's rows.
+    ``metric`` (a metrics.csv column, e.g. ``success_rate`` of a PointMaze run) replaces the env
+    kind's own: ``success_rate`` on arenas, ``episode_return`` elsewhere."""
     path = Path(path)
     config_path, metrics_path = path / "config.yaml", path / "metrics.csv"
     for p in (config_path, metrics_path):
@@ -121,7 +124,8 @@ def load_run(path: str | Path, by: tuple[str, ...] = ()) -> Run:
         raise ReportError(f"{config_path}: expected keys env.kind, env.name and agent.name ({exc!r} missing)") from None
     if env_kind not in ENV_KINDS:
         raise ReportError(f"{config_path}: env.kind is {env_kind!r}, expected " + " or ".join(map(repr, ENV_KINDS)))
-    metric = "success_rate" if env_kind == "arena" else "episode_return"
+    if metric is None:
+        metric = "success_rate" if env_kind == "arena" else "episode_return"
 
     with open(metrics_path, newline="") as f:
         reader = csv.DictReader(f)
@@ -136,6 +140,10 @@ def load_run(path: str | Path, by: tuple[str, ...] = ()) -> Run:
     values = np.array([_number(r[metric]) for r in rows])
     weights = _episode_weights(rows, columns)
     keep = np.isfinite(values) & np.isfinite(all_steps)
+    if not keep.any() and metric != "episode_return" and "episode_return" in columns and any(
+            math.isfinite(_number(r["episode_return"])) for r in rows):
+        raise ReportError(f"{metrics_path}: column {metric!r} is empty though episodes finished: this env "
+                          f"reports no {metric}")
     if not keep.any():
         raise RunNotReady(f"{metrics_path}: column {metric!r} has no numbers yet (no episode finished)")
     steps = all_steps[keep]
