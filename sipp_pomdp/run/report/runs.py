@@ -124,6 +124,7 @@ def load_run(path: str | Path, by: tuple[str, ...] = (), metric: str | None = No
         raise ReportError(f"{config_path}: expected keys env.kind, env.name and agent.name ({exc!r} missing)") from None
     if env_kind not in ENV_KINDS:
         raise ReportError(f"{config_path}: env.kind is {env_kind!r}, expected " + " or ".join(map(repr, ENV_KINDS)))
+    chosen = metric is not None  # --metric: a column the env may not report at all
     if metric is None:
         metric = "success_rate" if env_kind == "arena" else "episode_return"
 
@@ -140,7 +141,7 @@ def load_run(path: str | Path, by: tuple[str, ...] = (), metric: str | None = No
     values = np.array([_number(r[metric]) for r in rows])
     weights = _episode_weights(rows, columns)
     keep = np.isfinite(values) & np.isfinite(all_steps)
-    if not keep.any() and metric != "episode_return" and "episode_return" in columns and any(
+    if not keep.any() and chosen and metric != "episode_return" and "episode_return" in columns and any(
             math.isfinite(_number(r["episode_return"])) for r in rows):
         raise ReportError(f"{metrics_path}: column {metric!r} is empty though episodes finished: this env "
                           f"reports no {metric}")
