@@ -226,16 +226,21 @@ def _merge(base: dict, changes: dict, where: str, path: list[str]) -> None:
             base[key] = checked(base[key], value, f"{where}.{key}", _type_of(path + [key]))
 
 
+def key_path(key: str) -> list[str]:
+    """'ppo.lr' -> ['agent', 'ppo', 'lr']: a config key as --set spells it, an agent section's
+    'agent.' left out, to its place in a resolved config ([] for an empty key)."""
+    path = [p for p in key.strip().split(".") if p]
+    return ["agent"] + path if path and path[0] in AGENT_SECTIONS else path
+
+
 def parse_set(item: str) -> tuple[list[str], object]:
     """'ppo.lr=3e-4' -> (['agent', 'ppo', 'lr'], 0.0003); the value is read as YAML."""
     if "=" not in item:
         raise ConfigError(f"--set expects KEY=VALUE such as ppo.lr=3e-4, got {item!r}")
     key, raw = item.split("=", 1)
-    path = [p for p in key.strip().split(".") if p]
+    path = key_path(key)
     if not path:
         raise ConfigError(f"--set {item!r}: empty key")
-    if path[0] in AGENT_SECTIONS:
-        path = ["agent"] + path
     try:
         value = yaml.safe_load(raw)
     except yaml.YAMLError as exc:

@@ -215,10 +215,9 @@ def run_priority(run_dir: Path) -> dict | None:
         return None
     stretches, before = [], None  # before: the previous stretch's last row
     for high, part in _stretches(rows):
-        episodes = sum(r["new_episodes"] for r in part if r["new_episodes"] > 0 and not math.isnan(r["episode_return"]))
-        live = (sum(r["episode_return"] * r["new_episodes"] for r in part
-                    if r["new_episodes"] > 0 and not math.isnan(r["episode_return"])) / episodes
-                if episodes else math.nan)
+        finished = [r for r in part if r["new_episodes"] > 0 and not math.isnan(r["episode_return"])]
+        episodes = sum(r["new_episodes"] for r in finished)
+        live = sum(r["episode_return"] * r["new_episodes"] for r in finished) / episodes if episodes else math.nan
         stored = [r["match_return"] for r in ([before] if before else []) + part if not math.isnan(r["match_return"])]
         replaced = sum(b > a for a, b in zip(stored, stored[1:]))  # the first episode stored replaces none
         start = before or {"iteration": 0.0, "wall_time": 0.0}
@@ -234,7 +233,7 @@ def run_priority(run_dir: Path) -> dict | None:
             "sinkhorn_share": sinkhorn * iterations / seconds if seconds > 0 and not math.isnan(sinkhorn) else math.nan,
         })
         before = part[-1]
-    return {"match": any(not math.isnan(r["match_return"]) for r in rows), "stretches": stretches}
+    return {"stretches": stretches}
 
 
 def priority_tables(runs) -> tuple[str, str] | None:

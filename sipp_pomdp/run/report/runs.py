@@ -13,10 +13,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from sipp_pomdp.agent.config import AGENT_SECTIONS, ConfigError, ReplayConfig
+from sipp_pomdp.agent.config import ConfigError, ReplayConfig
 from sipp_pomdp.atari import game_name
 from sipp_pomdp.run import provenance
-from sipp_pomdp.run.config import ENV_KINDS
+from sipp_pomdp.run.config import ENV_KINDS, key_path
 
 # Order of the paper's five tasks; other envs follow alphabetically.
 TASK_ORDER = ["goal", "goal_behind_wall", "goal_tunnel", "goal_occluded_tunnel", "goal_on_wall"]
@@ -168,9 +168,7 @@ def load_run(path: str | Path, by: tuple[str, ...] = (), metric: str | None = No
 
 def _config_value(config: dict, key: str, config_path: Path):
     """The value at ``key`` ('replay.prob', 'agent.replay.prob', 'train.precision') in a resolved config."""
-    path = [p for p in key.split(".") if p]
-    if path and path[0] in AGENT_SECTIONS:
-        path = ["agent"] + path
+    path = key_path(key)
     node = config
     for depth, part in enumerate(path):
         if not isinstance(node, dict) or part not in node:

@@ -206,6 +206,11 @@ def _value_cell(s: Summary | None, digits: int) -> str:
     return f"{fmt(s.mean, digits)} (mean of {len(s.finals)})"
 
 
+def _central(s: Summary | None):
+    """The value _value_cell shows: the IQM from 3 seeds, else the mean ('' without a summary)."""
+    return "" if s is None else s.iqm if s.iqm is not None else s.mean
+
+
 def _p_cell(imp: Improvement | None) -> str:
     return "–" if imp is None else f"{imp.probability:.2f} [{imp.low:.2f}, {imp.high:.2f}]"
 
@@ -230,9 +235,7 @@ def tasks_table(summaries: list[Summary], found: list[Improvement], efficiency: 
         md_rows.append([imp.task, fmt(rand, d), f"{imp.agent} vs {imp.baseline}", _value_cell(a, d), _value_cell(b, d),
                         _value_cell(auc_a, d), _value_cell(auc_b, d), _p_cell(imp), _p_cell(on_auc)])
         csv_rows.append([imp.task, a.metric, "" if rand is None else rand, imp.agent, imp.baseline,
-                         a.iqm if a.iqm is not None else a.mean, b.iqm if b.iqm is not None else b.mean,
-                         "" if auc_a is None else (auc_a.iqm if auc_a.iqm is not None else auc_a.mean),
-                         "" if auc_b is None else (auc_b.iqm if auc_b.iqm is not None else auc_b.mean),
+                         _central(a), _central(b), _central(auc_a), _central(auc_b),
                          imp.probability, imp.low, imp.high,
                          *(("", "", "") if on_auc is None else (on_auc.probability, on_auc.low, on_auc.high))])
     md = markdown_table(
