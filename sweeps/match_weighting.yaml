@@ -1,6 +1,6 @@
 # Issue 47: MATCH's map from transport scores to draw probabilities, the one choice the paper does
 # not make: the default softmax (sipp_match) against rank-based weights, at the default xi 0.2, on
-# Hopper, 3 seeds (the softmax cells are sweeps/match_ablation.yaml's match.prob=0.2 ones).
+# Hopper, 3 seeds (the softmax cells are sweeps/paper_mujoco.yaml's Hopper sipp_match ones).
 #   sipp-pomdp sweep match_weighting                 # -> runs/match_weighting/
 
 gym: [Hopper-v4]
