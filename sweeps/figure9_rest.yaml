@@ -3,7 +3,7 @@
 # arenas) and SIPP-REPLAY, seeds 0-2 (the paper ran 5). About 12M live steps: 9-18 hours of one
 # 2-core machine. Cells start task by task, seed by seed (all agents of seed 0 first), so a grid
 # stopped part-way compares like with like. Checkpoints every 20k live steps; one precision.
-#   sipp-pomdp sweep figure9_rest --parallel 2       # -> runs/figure9_rest/, resumes when re-run
+#   sipp-pomdp sweep figure9_rest                    # -> runs/figure9_rest/, one run per core, resumes when re-run
 #   sipp-pomdp report runs/goal_replay runs/hard_tasks runs/figure9_rest --smooth 10
 
 tasks: [goal_behind_wall, goal_tunnel]

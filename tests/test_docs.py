@@ -1,5 +1,6 @@
 """The docs stay true to the CLI and to the tree: every `sipp-pomdp ...` command that README.md
-and docs/*.md show (in code blocks and inline code) parses with the CLI's own argparse parser,
+and docs/*.md show (in code blocks and inline code), and that the shipped grid and agent files
+show in their comments, parses with the CLI's own argparse parser,
 flags spelled in full, without running anything; every docs/*.md page is linked from the README;
 every relative link and image in them points to a file that exists; and the README's test
 command is the one CI runs."""
@@ -182,6 +183,49 @@ def test_every_command_the_docs_show_parses():
     assert not failures, "\n".join(failures)
     # the finder found the docs' commands (dozens); none found would pass vacuously
     assert checked >= 40, checked
+
+
+def commented_commands(text: str) -> list[tuple[int, str]]:
+    """(line number, command line) for each command a YAML file shows in its comments: the text
+    after a `#` that starts with the program (`#   sipp-pomdp sweep paper_mujoco   # -> runs/`),
+    or follows a label (`# On GPUs:  sipp-pomdp sweep ...`). Prose that names a module
+    (`sipp_pomdp/agent/config.py`) is not a command."""
+    found = []
+    for number, line in enumerate(text.split("\n"), start=1):
+        _, hash_, comment = line.partition("#")
+        match = re.search(r"(?:^|:\s+)((?:\S*/)?sipp-pomdp\s.*)$", comment.strip()) if hash_ else None
+        if match:
+            found.append((number, match.group(1)))
+    return found
+
+
+def test_every_command_the_grid_and_agent_files_show_parses():
+    """A grid's header says how to run and report it; a wrong flag there (`--parallel 2`, which
+    `sweep` never had) is what a user copies first."""
+    failures, checked = [], 0
+    for path in sorted((REPO / "sweeps").glob("*.yaml")) + sorted((REPO / "agents").glob("*.yaml")):
+        for number, command_line in commented_commands(path.read_text()):
+            try:
+                checked += check_command(f"{path.relative_to(REPO)}:{number}", command_line)
+            except AssertionError as exc:
+                failures.append(str(exc))
+    assert not failures, "\n".join(failures)
+    assert checked >= 30, checked  # every grid and agent file shows one or two
+
+
+def test_the_comment_finder_takes_commands_not_prose():
+    text = "\n".join([
+        "#   sipp-pomdp sweep figure9_rest --parallel 2       # -> runs/figure9_rest/",
+        "# On GPUs:                sipp-pomdp sweep paper_atari --cores-per-run 8",
+        "# (2018) protocol of sipp_pomdp.atari (sticky actions 0.25, frame-skip 4,",
+        "env: null                 # the protocol is fixed (sipp_pomdp.atari.AtariProtocol)",
+        "# the report `sipp-pomdp report` aggregates them",
+    ])
+    found = commented_commands(text)
+    assert [n for n, _ in found] == [1, 2]
+    with pytest.raises(AssertionError, match="does not parse"):
+        check_command("self-check", found[0][1])
+    check_command("self-check", found[1][1])
 
 
 def test_the_checker_fails_on_a_flag_the_cli_does_not_have():
