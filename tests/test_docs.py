@@ -173,14 +173,21 @@ def _all_shown():
             yield f"{path.relative_to(REPO)}:{number}", command_line
 
 
-def test_every_command_the_docs_show_parses():
+def check_all(shown) -> int:
+    """check_command over (where, command line) pairs, failing once with every bad one named;
+    returns how many invocations were checked."""
     failures, checked = [], 0
-    for where, command_line in _all_shown():
+    for where, command_line in shown:
         try:
             checked += check_command(where, command_line)
         except AssertionError as exc:
             failures.append(str(exc))
     assert not failures, "\n".join(failures)
+    return checked
+
+
+def test_every_command_the_docs_show_parses():
+    checked = check_all(_all_shown())
     # the finder found the docs' commands (dozens); none found would pass vacuously
     assert checked >= 40, checked
 
@@ -202,14 +209,9 @@ def commented_commands(text: str) -> list[tuple[int, str]]:
 def test_every_command_the_grid_and_agent_files_show_parses():
     """A grid's header says how to run and report it; a wrong flag there (`--parallel 2`, which
     `sweep` never had) is what a user copies first."""
-    failures, checked = [], 0
-    for path in sorted((REPO / "sweeps").glob("*.yaml")) + sorted((REPO / "agents").glob("*.yaml")):
-        for number, command_line in commented_commands(path.read_text()):
-            try:
-                checked += check_command(f"{path.relative_to(REPO)}:{number}", command_line)
-            except AssertionError as exc:
-                failures.append(str(exc))
-    assert not failures, "\n".join(failures)
+    files = sorted((REPO / "sweeps").glob("*.yaml")) + sorted((REPO / "agents").glob("*.yaml"))
+    checked = check_all((f"{path.relative_to(REPO)}:{number}", command_line)
+                        for path in files for number, command_line in commented_commands(path.read_text()))
     assert checked >= 30, checked  # every grid and agent file shows one or two
 
 

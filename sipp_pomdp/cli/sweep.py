@@ -8,7 +8,7 @@ import sys
 import time
 
 from sipp_pomdp.run.sweep import (ELSEWHERE, Display, GridError, Stop, duration, find_grid, load_grid, plan,
-                                  raise_stop, run_local, run_ray, sweeps_dir, write_reports)
+                                  raise_stop, run_local, run_ray, shipped_grids, write_reports)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -20,8 +20,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "A grid file holds tasks (or arenas: arena files, or atari: games), agents, seeds (a list or a count), "
         "set (KEY: value or KEY: [values], a product), budget (live steps: a number or one per task), num_envs "
         "and out; see sweeps/paper_arenas.yaml.")
-    shipped = ", ".join(sorted(p.stem for p in sweeps_dir().glob("*.yaml")))
-    parser.add_argument("grid", metavar="GRID", help=f"a grid file, or a shipped grid (sweeps/*.yaml): {shipped}")
+    parser.add_argument("grid", metavar="GRID",
+                        help=f"a grid file, or a shipped grid (sweeps/*.yaml): {', '.join(shipped_grids())}")
     parser.add_argument("--out", help="output folder (default: the grid's `out`)")
     parser.add_argument("--steps", type=int, help="one live-step budget for every run, e.g. a short try of a grid "
                         "(give it its own --out)")

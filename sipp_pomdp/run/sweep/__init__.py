@@ -21,7 +21,7 @@ the end); this package re-exports their public names.
 """
 
 from sipp_pomdp.run.sweep.display import Display, duration, progress_table
-from sipp_pomdp.run.sweep.grid import Cell, ENV_KEYS, GRID_KEYS, GridError, find_grid, load_grid, sweeps_dir
+from sipp_pomdp.run.sweep.grid import Cell, ENV_KEYS, GRID_KEYS, GridError, find_grid, load_grid, shipped_grids, sweeps_dir
 from sipp_pomdp.run.sweep.local import local_slots, run_local, visible_gpus
 from sipp_pomdp.run.sweep.planning import (ELSEWHERE, RunningElsewhere, last_live_steps, plan, read_progress,
                                            to_do)
@@ -34,5 +34,5 @@ __all__ = [
     "Cell", "Display", "ELSEWHERE", "ENV_KEYS", "GRID_KEYS", "GridError", "RAY_LOOPBACK_ENV", "RunningElsewhere",
     "Stop", "TOKEN_FILE", "UNLOCK_WAIT", "check_shared_folder", "duration", "find_grid", "last_live_steps",
     "load_grid", "local_slots", "log_tail", "plan", "progress_table", "raise_stop", "ray_train", "read_progress",
-    "run_local", "run_ray", "start_train", "sweeps_dir", "to_do", "visible_gpus", "write_reports",
+    "run_local", "run_ray", "shipped_grids", "start_train", "sweeps_dir", "to_do", "visible_gpus", "write_reports",
 ]

@@ -69,6 +69,11 @@ def sweeps_dir() -> Path:
     return data_dir("sweeps")
 
 
+def shipped_grids() -> list[str]:
+    """The names `sweep` takes for the shipped grids (sweeps/<name>.yaml), sorted."""
+    return sorted(p.stem for p in sweeps_dir().glob("*.yaml"))
+
+
 def find_grid(name_or_path: str) -> Path:
     path = Path(name_or_path)
     if path.is_file():
@@ -76,8 +81,7 @@ def find_grid(name_or_path: str) -> Path:
     shipped = sweeps_dir() / f"{name_or_path}.yaml"
     if path.parent == Path(".") and path.suffix == "" and shipped.is_file():
         return shipped
-    names = ", ".join(sorted(p.stem for p in sweeps_dir().glob("*.yaml")))
-    raise GridError(f"no grid file {name_or_path} (shipped grids: {names})")
+    raise GridError(f"no grid file {name_or_path} (shipped grids: {', '.join(shipped_grids())})")
 
 
 # --------------------------------------------------------------------------- the cells
