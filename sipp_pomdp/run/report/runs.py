@@ -247,8 +247,7 @@ def smooth(values: np.ndarray, window: int, weights: np.ndarray | None = None,
 #: the rule under every curve figure (curves_figure's caption; issue 49)
 CURVE_RULE = ("Each point is the mean over the last {window} logged intervals, each weighted by the episodes "
               "that finished in it; no point is drawn where those intervals hold fewer than {window} finished "
-              "episodes (the first episodes to finish are the short ones: on an arena mostly successes, on "
-              "MuJoCo mostly early falls).")
+              "episodes (the first episodes to finish are the short ones, which are not typical of a run).")
 
 
 def step_grid(runs: list[Run], points: int, until: float | None = None) -> np.ndarray:
